@@ -1,0 +1,10 @@
+# Every bench/<name>_bench.cc is a Google Benchmark program (speed is measured here, never in tests).
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+foreach(source ${bench_sources})
+  get_filename_component(stem ${source} NAME_WE)
+  add_executable(${stem} ${source})
+  target_compile_options(${stem} PRIVATE ${POLYSTANCE_WARNINGS})
+  target_include_directories(${stem} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
+  target_compile_definitions(${stem} PRIVATE POLYSTANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${stem} PRIVATE polystance::all benchmark::benchmark)
+endforeach()
