@@ -253,6 +253,84 @@ class SemanticReader {
   std::vector<InputProblem>& problems_;
 };
 
+// Builds the DOM through nlohmann's SAX interface while tracking the JSON path, so that a number
+// overflow (1e999) or a duplicate key is reported at its path instead of as a bare parse error.
+class PathTrackingParser : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return Value(json(nullptr)); }
+  bool boolean(bool v) override { return Value(json(v)); }
+  bool number_integer(number_integer_t v) override { return Value(json(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return Value(json(v)); }
+  bool number_float(number_float_t v, const string_t&) override { return Value(json(v)); }
+  bool string(string_t& v) override { return Value(json(v)); }
+  bool binary(binary_t& v) override { return Value(json(v)); }
+  bool start_object(std::size_t) override { return Open(json::object()); }
+  bool start_array(std::size_t) override { return Open(json::array()); }
+  bool end_object() override { return Close(); }
+  bool end_array() override { return Close(); }
+  bool key(string_t& k) override {
+    Frame& top = stack_.back();
+    if (!top.keys.insert(k).second) {
+      problems_.push_back({JsonPathMember(top.path, k), "duplicate key \"" + k + "\" in one object"});
+    }
+    top.key = k;
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
+    std::string what = ex.what();
+    if (auto colon = what.rfind(": "); colon != std::string::npos) what = what.substr(colon + 2);
+    if (ex.id == 406) problems_.push_back({ChildPath(), "must be a finite number"});  // overflow
+    else problems_.push_back({"(document)", "not valid JSON at byte " + std::to_string(position == 0 ? 0 : position - 1) + ": " + what});
+    return false;
+  }
+  const std::vector<InputProblem>& problems() const { return problems_; }
+  json Release() { return std::move(root_); }
+
+ private:
+  struct Frame {
+    json* container;
+    std::string path;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  std::string ChildPath() const {
+    if (stack_.empty()) return "(document)";
+    const Frame& top = stack_.back();
+    return top.container->is_object() ? JsonPathMember(top.path, top.key) : JsonPathIndex(top.path, top.container->size());
+  }
+  json* Insert(json value) {
+    if (stack_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    Frame& top = stack_.back();
+    if (top.container->is_object()) {
+      json& slot = (*top.container)[top.key];
+      slot = std::move(value);
+      return &slot;
+    }
+    top.container->push_back(std::move(value));
+    return &top.container->back();
+  }
+  bool Value(json value) {
+    Insert(std::move(value));
+    return true;
+  }
+  bool Open(json empty) {
+    std::string path = ChildPath();
+    json* container = Insert(std::move(empty));
+    stack_.push_back({container, std::move(path), {}, {}});
+    return true;
+  }
+  bool Close() {
+    stack_.pop_back();
+    return true;
+  }
+  json root_;
+  std::vector<Frame> stack_;
+  std::vector<InputProblem> problems_;
+};
+
 ScenarioLoadResult Failure(ScenarioLoadStatus status, std::vector<InputProblem> problems) {
   ScenarioLoadResult result;
   result.status = status;
@@ -286,26 +364,21 @@ ScenarioLoadResult LoadScenarioFromJson(const json& document) {
 
 ScenarioLoadResult LoadScenarioFromString(std::string_view text) {
   if (auto nesting = CheckNesting(text)) return Failure(ScenarioLoadStatus::kInvalidInput, {*nesting});
-  // Duplicate keys would silently keep the last value: report them instead.
-  std::vector<std::set<std::string>> keys;
-  std::vector<InputProblem> duplicates;
-  auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
-    if (event == json::parse_event_t::object_start) keys.emplace_back();
-    else if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-    else if (event == json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
-      duplicates.push_back({"(document)", "duplicate key \"" + parsed.get<std::string>() + "\" in one object"});
-    return true;
-  };
+  PathTrackingParser parser;
   json document;
-  try {
-    document = json::parse(text.begin(), text.end(), callback, /*allow_exceptions=*/true, /*ignore_comments=*/false);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    if (auto colon = what.rfind(": "); colon != std::string::npos) what = what.substr(colon + 2);
-    return Failure(ScenarioLoadStatus::kInvalidInput,
-                   {{"(document)", "not valid JSON at " + LineColumn(text, e.byte == 0 ? 0 : e.byte - 1) + ": " + what}});
+  if (!json::sax_parse(text.begin(), text.end(), &parser, json::input_format_t::json, /*strict=*/true,
+                       /*ignore_comments=*/false)) {
+    std::vector<InputProblem> problems = parser.problems();
+    if (problems.empty()) problems.push_back({"(document)", "not valid JSON"});
+    for (auto& p : problems)
+      if (p.path == "(document)" && p.reason.rfind("not valid JSON at byte ", 0) == 0) {
+        const std::size_t byte = std::stoul(p.reason.substr(23));
+        p.reason = "not valid JSON at " + LineColumn(text, byte) + p.reason.substr(p.reason.find(':'));
+      }
+    return Failure(ScenarioLoadStatus::kInvalidInput, std::move(problems));
   }
-  if (!duplicates.empty()) return Failure(ScenarioLoadStatus::kInvalidInput, std::move(duplicates));
+  if (!parser.problems().empty()) return Failure(ScenarioLoadStatus::kInvalidInput, parser.problems());
+  document = parser.Release();
   return LoadScenarioFromJson(document);
 }
 
