@@ -311,7 +311,7 @@ TEST_P(MalformedScenario, SCN_019_ReportsThePathAndNoScenario) {
 
 INSTANTIATE_TEST_SUITE_P(SCN_019_Files, MalformedScenario, ::testing::ValuesIn(ReadManifest()),
                          [](const ::testing::TestParamInfo<MalformedCase>& param_info) {
-                           std::string name = param_info.param.file.substr(0, info.param.file.find('.'));
+                           std::string name = param_info.param.file.substr(0, param_info.param.file.find('.'));
                            for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return "f" + name;
                          });

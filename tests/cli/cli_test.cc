@@ -1,0 +1,132 @@
+// The polystance command line, run as a user runs it (spec/cli.md CLI-*, spec/core.md SCN-019).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs `polystance ARGS` through the shell, capturing stdout, stderr and the exit status.
+CliRun Polystance(const std::string& args) {
+  static int counter = 0;
+  const auto dir = std::filesystem::temp_directory_path() / ("polystance_cli_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto out = dir / ("out" + std::to_string(counter));
+  const auto err = dir / ("err" + std::to_string(counter++));
+  const std::string command = std::string(POLYSTANCE_CLI) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int raw = std::system(command.c_str());
+  CliRun run;
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  run.out = ReadAll(out);
+  run.err = ReadAll(err);
+  return run;
+}
+
+const std::string kSource = POLYSTANCE_SOURCE_DIR;
+
+TEST(Cli, CLI_001_HelpVersionAndUsageErrors) {
+  const CliRun help = Polystance("--help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* sub : {"validate", "run", "samples"}) EXPECT_NE(help.out.find(sub), std::string::npos) << sub;
+  const CliRun version = Polystance("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out.rfind("polystance ", 0), 0u) << version.out;
+  EXPECT_EQ(Polystance("").status, 2);
+  EXPECT_EQ(Polystance("frobnicate").status, 2);
+  EXPECT_EQ(Polystance("validate").status, 2);  // missing SCENARIO
+  EXPECT_EQ(Polystance("validate sample:ridge --no-such-option").status, 2);
+  EXPECT_EQ(Polystance("validate sample:ridge --format yaml").status, 2);
+}
+
+TEST(Cli, CLI_002_ValidateAcceptsEverySample) {
+  for (const char* name : {"flat_square", "ridge", "stairs_handrail", "wall_push"}) {
+    const CliRun from_file = Polystance("validate " + kSource + "/scenarios/" + name + ".json");
+    ASSERT_EQ(from_file.status, 0) << name << from_file.err;
+    const auto summary = nlohmann::json::parse(from_file.out);
+    EXPECT_EQ(summary["valid"], true);
+    EXPECT_EQ(summary["name"], name);
+    const CliRun text = Polystance(std::string("validate sample:") + name + " --format text");
+    EXPECT_EQ(text.status, 0);
+    EXPECT_NE(text.out.find("stances:"), std::string::npos);
+  }
+}
+
+TEST(Cli, CLI_002_SCN_019_ValidateRejectsEveryMalformedFileWithItsPath) {
+  std::ifstream manifest(kSource + "/tests/data/malformed/EXPECTED.tsv");
+  std::string line;
+  int checked = 0;
+  while (std::getline(manifest, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string file, path, reason;
+    std::getline(fields, file, '\t');
+    std::getline(fields, path, '\t');
+    std::getline(fields, reason);
+    const CliRun run = Polystance("validate " + kSource + "/tests/data/malformed/" + file);
+    EXPECT_EQ(run.status, 2) << file;
+    EXPECT_TRUE(run.out.empty()) << file << ": a partial result on stdout";
+    EXPECT_NE(run.err.find(path + ": "), std::string::npos) << file << " stderr:\n" << run.err;
+    EXPECT_NE(run.err.find(reason), std::string::npos) << file << " stderr:\n" << run.err;
+    ++checked;
+  }
+  EXPECT_GE(checked, 25);
+  const CliRun missing = Polystance("validate /nonexistent.json");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("/nonexistent.json: cannot open"), std::string::npos);
+  const CliRun unknown_sample = Polystance("validate sample:nope");
+  EXPECT_EQ(unknown_sample.status, 2);
+  EXPECT_NE(unknown_sample.err.find("SCENARIO: no embedded sample"), std::string::npos);
+}
+
+TEST(Cli, CLI_003_RunWritesItsOutputsAndSaysWhere) {
+  const auto dir = std::filesystem::temp_directory_path() / ("polystance_run_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const CliRun run = Polystance("run --output " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("scenario stairs_handrail"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("outputs written to " + dir.string()), std::string::npos) << run.out;
+  for (const char* file : {"summary.txt", "summary.json", "scenario.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  const auto summary = nlohmann::json::parse(ReadAll(dir / "summary.json"));
+  EXPECT_EQ(summary["stances"].size(), 13u);
+  // The written scenario is itself valid.
+  EXPECT_EQ(Polystance("validate " + (dir / "scenario.json").string()).status, 0);
+  // An invalid scenario writes nothing.
+  const auto bad_dir = dir / "bad";
+  const CliRun bad = Polystance(kSource + "/tests/data/malformed/06_mass_zero.json --output " + bad_dir.string());
+  EXPECT_EQ(bad.status, 2);
+  const CliRun bad_run = Polystance("run " + kSource + "/tests/data/malformed/06_mass_zero.json --output " + bad_dir.string());
+  EXPECT_EQ(bad_run.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(bad_dir / "summary.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, CLI_004_SamplesListAndPrint) {
+  const CliRun list = Polystance("samples");
+  EXPECT_EQ(list.status, 0);
+  EXPECT_EQ(list.out, "flat_square\nridge\nstairs_handrail\nwall_push\n");
+  const CliRun one = Polystance("samples ridge");
+  EXPECT_EQ(one.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(one.out)["name"], "ridge");
+  EXPECT_EQ(Polystance("samples nope").status, 2);
+}
+
+}  // namespace
