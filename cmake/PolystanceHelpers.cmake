@@ -2,6 +2,10 @@
 
 set(POLYSTANCE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
     -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports bogus -Wrestrict on std::string concatenation (GCC PR 105329).
+  list(APPEND POLYSTANCE_WARNINGS -Wno-restrict)
+endif()
 
 if(POLYSTANCE_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
