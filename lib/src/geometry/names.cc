@@ -1,0 +1,50 @@
+// Names of the geometry enums and option validation.
+
+#include <cmath>
+#include <string>
+
+#include "polystance/geometry/convex_hull_3.h"
+#include "polystance/geometry/polytope_3.h"
+
+namespace polystance::geometry {
+
+std::string ToString(HalfspaceOrigin origin) {
+  switch (origin) {
+    case HalfspaceOrigin::kBox: return "box";
+    case HalfspaceOrigin::kCut: return "cut";
+    case HalfspaceOrigin::kHull: return "hull";
+    case HalfspaceOrigin::kInput: return "input";
+  }
+  return "unknown";
+}
+
+std::string ToString(HullStatus status) {
+  switch (status) {
+    case HullStatus::kNotRun: return "not_run";
+    case HullStatus::kOk: return "ok";
+    case HullStatus::kDegenerate: return "degenerate";
+    case HullStatus::kInvalidOptions: return "invalid_options";
+  }
+  return "unknown";
+}
+
+std::string ToString(InsertOutcome outcome) {
+  switch (outcome) {
+    case InsertOutcome::kAdded: return "added";
+    case InsertOutcome::kInside: return "inside";
+    case InsertOutcome::kOnBoundary: return "on_boundary";
+    case InsertOutcome::kNumericalFailure: return "numerical_failure";
+    case InsertOutcome::kNotBuilt: return "not_built";
+  }
+  return "unknown";
+}
+
+bool HullOptions::Validate(std::string* why) const {
+  if (!(std::isfinite(relative_tolerance) && relative_tolerance >= 0.0 && relative_tolerance < 1e-2)) {
+    if (why) *why = "relative_tolerance must be finite and in [0, 1e-2)";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace polystance::geometry

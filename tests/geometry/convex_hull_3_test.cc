@@ -1,0 +1,277 @@
+// Incremental 3D hull over double: brute-force comparisons, degenerate inputs, determinism.
+
+#include "polystance/geometry/convex_hull_3.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+#include "polystance/testing/geometry_random.h"
+
+namespace polystance::geometry {
+namespace {
+
+using Hull = ConvexHull3<double>;
+using testing::CubeVertices;
+using testing::RandomPointsInCube;
+using testing::RandomPointsOnSphere;
+
+// Every point is inside or on (≤ τ for every facet) and every facet's vertices are on its plane.
+void ExpectValidHull(const Hull& hull, const std::vector<Vec3d>& points) {
+  ASSERT_EQ(hull.status(), HullStatus::kOk);
+  const double tol = hull.tolerance();
+  for (const auto& f : hull.facets()) {
+    EXPECT_NEAR(std::sqrt(SquaredNorm(f.normal)), 1.0, 1e-12);
+    for (int v : f.vertices) EXPECT_NEAR(hull.SignedDistance(f, hull.points()[v]), 0.0, 4 * tol);
+    for (const auto& p : points) EXPECT_LE(hull.SignedDistance(f, p), tol);
+    // Neighbour links are symmetric and share the edge reversed.
+    for (int e = 0; e < 3; ++e) {
+      const auto& g = hull.facets()[f.neighbors[e]];
+      int a = f.vertices[e], b = f.vertices[(e + 1) % 3];
+      bool found = false;
+      for (int k = 0; k < 3; ++k) found |= (g.vertices[k] == b && g.vertices[(k + 1) % 3] == a);
+      EXPECT_TRUE(found);
+    }
+  }
+  // Euler: a closed triangulated sphere has F = 2V − 4.
+  EXPECT_EQ(hull.facets().size(), 2 * hull.Vertices().size() - 4);
+}
+
+TEST(ConvexHull3, GEO_002_GEO_006_Tetrahedron) {
+  Hull hull;
+  std::vector<Vec3d> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  EXPECT_EQ(hull.Build(pts), HullStatus::kOk);
+  ExpectValidHull(hull, pts);
+  EXPECT_EQ(hull.facets().size(), 4u);
+  EXPECT_NEAR(hull.Volume(), 1.0 / 6.0, 1e-15);
+  // Outward normals: the face on z = 0 has normal −e_z and offset 0.
+  bool found = false;
+  for (const auto& f : hull.facets()) {
+    if (std::abs(f.normal.z + 1.0) < 1e-12) {
+      found = true;
+      EXPECT_NEAR(f.offset, 0.0, 1e-15);
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(ConvexHull3, GEO_001_GEO_002_DegenerateInputsReportDegenerate) {
+  Hull hull;
+  EXPECT_EQ(hull.status(), HullStatus::kNotRun);
+  EXPECT_EQ(hull.Build({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), HullStatus::kDegenerate);
+  // Coplanar (z = 0).
+  EXPECT_EQ(hull.Build({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.3, 0.2, 0}}),
+            HullStatus::kDegenerate);
+  // Collinear.
+  EXPECT_EQ(hull.Build({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}), HullStatus::kDegenerate);
+  // All duplicates.
+  EXPECT_EQ(hull.Build({{1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}}), HullStatus::kDegenerate);
+  // Coplanar within τ = 1e-10·L is still degenerate; 1e-6 off the plane is not.
+  EXPECT_EQ(hull.Build({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 1e-12}}), HullStatus::kDegenerate);
+  EXPECT_EQ(hull.Build({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 1e-6}}), HullStatus::kOk);
+  // Insert before a valid build does nothing.
+  Hull fresh;
+  EXPECT_EQ(fresh.Insert({0, 0, 0}).outcome, InsertOutcome::kNotBuilt);
+}
+
+TEST(ConvexHull3, GEO_022_ContractViolations) {
+  Hull hull;
+  double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(hull.Build({{0, 0, 0}, {1, 0, 0}, {0, nan, 0}, {0, 0, 1}}), std::invalid_argument);
+  ASSERT_EQ(hull.Build({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}), HullStatus::kOk);
+  EXPECT_THROW(hull.Insert({std::numeric_limits<double>::infinity(), 0, 0}), std::invalid_argument);
+  HullOptions bad;
+  bad.relative_tolerance = -1;
+  std::string why;
+  EXPECT_FALSE(bad.Validate(&why));
+  EXPECT_NE(why.find("relative_tolerance"), std::string::npos);
+  Hull h2(bad);
+  EXPECT_EQ(h2.Build(CubeVertices()), HullStatus::kInvalidOptions);
+}
+
+TEST(ConvexHull3, GEO_004_GEO_006_GEO_007_CubeWithInteriorPoints) {
+  std::vector<Vec3d> pts = CubeVertices();
+  for (const auto& p : RandomPointsInCube(50, 7)) pts.push_back(Vec3d{0.005, 0.005, 0.005} + 0.495 * (p + Vec3d{1, 1, 1}));
+  std::mt19937_64 rng(3);
+  std::shuffle(pts.begin(), pts.end(), rng);
+  Hull hull;
+  ASSERT_EQ(hull.Build(pts), HullStatus::kOk);
+  ExpectValidHull(hull, pts);
+  EXPECT_NEAR(hull.Volume(), 1.0, 1e-12);
+  EXPECT_EQ(hull.Vertices().size(), 8u);
+  EXPECT_EQ(hull.facets().size(), 12u);
+  auto merged = hull.MergedFacets();
+  ASSERT_EQ(merged.size(), 6u);
+  for (const auto& m : merged) {
+    ASSERT_EQ(m.vertices.size(), 4u);
+    EXPECT_EQ(m.triangle_ids.size(), 2u);
+    // Counter-clockwise seen from outside: the Newell normal points along the outward normal.
+    Vec3d newell;
+    for (std::size_t k = 0; k < m.vertices.size(); ++k) {
+      newell = newell + Cross(hull.points()[m.vertices[k]],
+                              hull.points()[m.vertices[(k + 1) % m.vertices.size()]]);
+    }
+    EXPECT_NEAR(Dot(newell, m.normal), 2.0, 1e-12);  // twice the unit area
+  }
+  Polytope3d poly = hull.ToPolytope();
+  EXPECT_EQ(poly.vertices.size(), 8u);
+  EXPECT_EQ(poly.faces.size(), 6u);
+  EXPECT_NEAR(PolytopeVolume(poly), 1.0, 1e-12);
+}
+
+TEST(ConvexHull3, GEO_003_InsertOutsideInsideOnBoundary) {
+  Hull hull;
+  ASSERT_EQ(hull.Build(CubeVertices()), HullStatus::kOk);
+  EXPECT_EQ(hull.Insert({0.5, 0.5, 0.5}).outcome, InsertOutcome::kInside);
+  EXPECT_EQ(hull.Insert({0.5, 0.5, 1.0}).outcome, InsertOutcome::kOnBoundary);   // face centre
+  EXPECT_EQ(hull.Insert({1.0, 1.0, 1.0}).outcome, InsertOutcome::kOnBoundary);   // duplicate
+  EXPECT_EQ(hull.Insert({0.5, 0.5, 1.0 + 1e-12}).outcome, InsertOutcome::kOnBoundary);  // < τ
+  auto r = hull.Insert({0.5, 0.5, 2.0});  // apex above the top face: a roof
+  EXPECT_EQ(r.outcome, InsertOutcome::kAdded);
+  EXPECT_EQ(r.facets_removed, 2);
+  EXPECT_EQ(r.facets_added, 4);
+  EXPECT_EQ(r.vertex, 8);
+  EXPECT_NEAR(hull.Volume(), 1.0 + 1.0 / 3.0, 1e-12);
+  EXPECT_EQ(hull.ExtremeVertices().size(), 9u);
+  // Beyond everything: all old top vertices become interior, the hull is a new tetra-like shape.
+  r = hull.Insert({0.5, 0.5, 100.0});
+  EXPECT_EQ(r.outcome, InsertOutcome::kAdded);
+  EXPECT_FALSE(hull.IsHullVertex(8));
+  EXPECT_TRUE(hull.IsHullVertex(9));
+  EXPECT_EQ(hull.source(9), 8 + 5);  // the sixth offer after a Build of 8 points (0-based)
+  EXPECT_NEAR(hull.Volume(), 1.0 + 99.0 / 3.0, 1e-9);
+}
+
+TEST(ConvexHull3, GEO_008_CoplanarAndCollinearInsertions) {
+  Hull hull;
+  ASSERT_EQ(hull.Build(CubeVertices()), HullStatus::kOk);
+  // In the plane z = 1, beyond x = 1: the top face becomes a pentagon, the triangles stay planar.
+  ASSERT_EQ(hull.Insert({2.0, 0.5, 1.0}).outcome, InsertOutcome::kAdded);
+  std::vector<Vec3d> pts = CubeVertices();
+  pts.push_back({2.0, 0.5, 1.0});
+  ExpectValidHull(hull, pts);
+  int pentagons = 0;
+  for (const auto& m : hull.MergedFacets()) {
+    if (std::abs(m.normal.z - 1.0) < 1e-12) {
+      EXPECT_EQ(m.vertices.size(), 5u);
+      ++pentagons;
+    }
+  }
+  EXPECT_EQ(pentagons, 1);
+  EXPECT_NEAR(hull.Volume(), 1.0 + 1.0 / 3.0, 1e-12);  // a pyramid on the face x = 1
+  // On the line of the edge y = 0, z = 0: (1,0,0) is then inside the edge, not extreme.
+  ASSERT_EQ(hull.Insert({3.0, 0.0, 0.0}).outcome, InsertOutcome::kAdded);
+  auto extreme = hull.ExtremeVertices();
+  auto is_extreme = [&](int v) { return std::count(extreme.begin(), extreme.end(), v) > 0; };
+  EXPECT_FALSE(is_extreme(1));  // cube vertex (1,0,0)
+  EXPECT_TRUE(is_extreme(0));
+  Polytope3d poly = hull.ToPolytope();
+  EXPECT_NEAR(PolytopeVolume(poly), hull.Volume(), 1e-12);
+  for (const auto& face : poly.faces) EXPECT_GE(face.size(), 3u);
+}
+
+TEST(ConvexHull3, GEO_004_RandomPointsMatchBruteForceFacets) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    std::vector<Vec3d> pts = RandomPointsInCube(25, seed);
+    Hull hull;
+    ASSERT_EQ(hull.Build(pts), HullStatus::kOk);
+    ExpectValidHull(hull, pts);
+    // Brute force: a triple is a facet iff every other point is strictly on one side.
+    std::set<std::array<int, 3>> brute;
+    const int n = static_cast<int>(pts.size());
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        for (int k = j + 1; k < n; ++k) {
+          Vec3d nrm = Cross(pts[j] - pts[i], pts[k] - pts[i]);
+          int pos = 0, neg = 0;
+          for (int l = 0; l < n; ++l) {
+            double s = Dot(nrm, pts[l] - pts[i]);
+            if (l == i || l == j || l == k) continue;
+            (s > 0 ? pos : neg)++;
+          }
+          if (pos == 0 || neg == 0) brute.insert({i, j, k});
+        }
+    std::set<std::array<int, 3>> found;
+    for (const auto& f : hull.facets()) {
+      std::array<int, 3> t;
+      for (int e = 0; e < 3; ++e) t[e] = static_cast<int>(hull.source(f.vertices[e]));
+      std::sort(t.begin(), t.end());
+      found.insert(t);
+    }
+    EXPECT_EQ(found, brute) << "seed " << seed;
+  }
+}
+
+TEST(ConvexHull3, GEO_005_InsertionOrderDoesNotChangeTheHull) {
+  std::vector<Vec3d> pts = RandomPointsOnSphere(200, 11);
+  for (const auto& p : RandomPointsInCube(100, 12)) pts.push_back(0.5 * p);
+  Hull ref;
+  ASSERT_EQ(ref.Build(pts), HullStatus::kOk);
+  auto vertex_set = [](const Hull& h) {
+    std::set<std::array<double, 3>> s;
+    for (int v : h.Vertices()) s.insert({h.points()[v].x, h.points()[v].y, h.points()[v].z});
+    return s;
+  };
+  const auto ref_set = vertex_set(ref);
+  EXPECT_EQ(ref_set.size(), 200u);  // points on a sphere are all extreme
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<Vec3d> shuffled = pts;
+    std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    Hull h;
+    ASSERT_EQ(h.Build(shuffled), HullStatus::kOk);
+    EXPECT_EQ(vertex_set(h), ref_set);
+    EXPECT_NEAR(h.Volume(), ref.Volume(), 1e-12);
+  }
+  // The sphere's volume is approached from below.
+  EXPECT_LT(ref.Volume(), 4.0 / 3.0 * M_PI);
+  EXPECT_GT(ref.Volume(), 0.9 * 4.0 / 3.0 * M_PI);
+}
+
+TEST(ConvexHull3, GEO_005_DeterministicIdsAndFinalFlags) {
+  std::vector<Vec3d> pts = RandomPointsInCube(60, 21);
+  Hull a, b;
+  ASSERT_EQ(a.Build(pts), HullStatus::kOk);
+  ASSERT_EQ(b.Build(pts), HullStatus::kOk);
+  ASSERT_EQ(a.facets().size(), b.facets().size());
+  for (std::size_t f = 0; f < a.facets().size(); ++f) {
+    EXPECT_EQ(a.facets()[f].id, b.facets()[f].id);
+    EXPECT_EQ(a.facets()[f].vertices, b.facets()[f].vertices);
+    EXPECT_EQ(a.facets()[f].offset, b.facets()[f].offset);  // bitwise equal
+    if (f > 0) {
+      EXPECT_LT(a.facets()[f - 1].id, a.facets()[f].id);
+    }
+  }
+  // Final flags: set on every facet, then an insertion keeps them on the untouched facets only.
+  for (const auto& f : a.facets()) EXPECT_TRUE(a.SetFinal(f.id));
+  EXPECT_TRUE(a.AllFinal());
+  std::vector<std::uint64_t> before;
+  for (const auto& f : a.facets()) before.push_back(f.id);
+  auto r = a.Insert({5, 0, 0});
+  ASSERT_EQ(r.outcome, InsertOutcome::kAdded);
+  EXPECT_FALSE(a.AllFinal());
+  int survived = 0;
+  for (std::uint64_t id : before) {
+    int k = a.FindFacet(id);
+    if (k < 0) {
+      EXPECT_FALSE(a.SetFinal(id));
+      continue;
+    }
+    ++survived;
+    EXPECT_TRUE(a.facets()[k].final);
+  }
+  EXPECT_EQ(survived, static_cast<int>(before.size()) - r.facets_removed);
+  for (const auto& f : a.facets()) {
+    if (f.id > before.back()) {
+      EXPECT_FALSE(f.final);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace polystance::geometry
