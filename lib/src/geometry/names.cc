@@ -4,6 +4,7 @@
 #include <string>
 
 #include "polystance/geometry/convex_hull_3.h"
+#include "polystance/geometry/outer_polytope_3.h"
 #include "polystance/geometry/polytope_3.h"
 
 namespace polystance::geometry {
@@ -37,6 +38,24 @@ std::string ToString(InsertOutcome outcome) {
     case InsertOutcome::kNotBuilt: return "not_built";
   }
   return "unknown";
+}
+
+std::string ToString(CutStatus status) {
+  switch (status) {
+    case CutStatus::kCut: return "cut";
+    case CutStatus::kRedundant: return "redundant";
+    case CutStatus::kEmpty: return "empty";
+    case CutStatus::kInvalidOptions: return "invalid_options";
+  }
+  return "unknown";
+}
+
+bool OuterOptions::Validate(std::string* why) const {
+  if (!(std::isfinite(relative_tolerance) && relative_tolerance >= 0.0 && relative_tolerance < 1e-2)) {
+    if (why) *why = "relative_tolerance must be finite and in [0, 1e-2)";
+    return false;
+  }
+  return true;
 }
 
 bool HullOptions::Validate(std::string* why) const {

@@ -1,0 +1,349 @@
+#pragma once
+/// \file A bounded convex polytope refined by halfspace cuts (spec GEO-009 … GEO-011): the outer
+/// approximation O = box ∩ {nᵀx ≤ b} of the recursive projection.
+///
+/// Held as vertices, each with the sorted ids of the facets through it, and the facet halfspaces.
+/// A cut nᵀx ≤ b removes the vertices beyond it and creates one vertex on each edge joining a kept
+/// vertex to a removed one. In 3D two vertices are joined by an edge iff they share ≥ 2 facets
+/// (two facets of a convex polytope meet in a face: an edge or a vertex), so edges need not be
+/// stored. Tolerance for double: τ = relative_tolerance · L, L the diagonal of the initial box;
+/// a vertex with |s| ≤ τ is on the cut plane (kept, and the new facet goes through it).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "polystance/geometry/number_traits.h"
+#include "polystance/geometry/polytope_3.h"
+#include "polystance/geometry/vec3.h"
+
+namespace polystance::geometry {
+
+enum class CutStatus {
+  kCut,             ///< some vertex was beyond by > τ: the polytope shrank, the halfspace is a facet
+  kRedundant,       ///< no vertex beyond by > τ: nothing changed, the halfspace was not added
+  kEmpty,           ///< no vertex strictly inside (< −τ): the rest is empty or flat; now empty
+  kInvalidOptions,  ///< OuterOptions::Validate failed; nothing is done
+};
+
+std::string ToString(CutStatus status);
+
+struct OuterOptions {
+  /// τ = relative_tolerance · L (L = diagonal of the initial box); double only.
+  double relative_tolerance = 1e-10;
+  bool Validate(std::string* why) const;
+};
+
+struct CutResult {
+  CutStatus status = CutStatus::kInvalidOptions;
+  std::uint64_t id = 0;  ///< id of the new halfspace (kCut only)
+  int vertices_removed = 0;
+  int vertices_added = 0;
+};
+
+template <class T>
+class OuterPolytope3 {
+ public:
+  using Point = Vec3T<T>;
+
+  /// The box [box_min, box_max]; its six halfspaces have ids 0..5, origin kBox and box_face
+  /// 0..5 (−x, +x, −y, +y, −z, +z). Throws std::invalid_argument naming `box_min`/`box_max` if
+  /// not finite or if box_min ≥ box_max in some coordinate.
+  OuterPolytope3(const Point& box_min, const Point& box_max, const OuterOptions& options = {});
+
+  /// Intersects with nᵀx ≤ offset (double: normalized first). Throws std::invalid_argument naming
+  /// `normal` (zero or non-finite) or `offset` (non-finite).
+  CutResult Cut(const Point& normal, const T& offset, std::int64_t tag = 0);
+
+  bool empty() const { return vertices_.empty(); }
+  const T& tolerance() const { return tol_; }
+  const std::vector<Point>& vertices() const { return vertices_; }
+  /// incidences()[v]: ascending ids of the facets through vertex v.
+  const std::vector<std::vector<std::uint64_t>>& incidences() const { return incidence_; }
+  /// Current facets (≥ 3 vertices on them), in id order. A halfspace made redundant by later cuts
+  /// is dropped.
+  const std::vector<Halfspace3<T>>& halfspaces() const { return halfspaces_; }
+  /// Index in halfspaces() of the facet with this id, or −1.
+  int FindHalfspace(std::uint64_t id) const;
+  /// Whether some facet still comes from the initial box.
+  bool HasBoxFacet() const;
+
+  /// max over vertices of nᵀv − offset (the support gap of a plane); −∞ is not representable, so
+  /// an empty polytope gives 0 with *argmax = −1.
+  T MaxSlack(const Point& normal, const T& offset, int* argmax = nullptr) const;
+
+  T Volume() const { return PolytopeVolume(ToPolytope()); }
+  /// Faces ordered counter-clockwise from outside, one per facet, aligned with halfspaces().
+  Polytope3<T> ToPolytope() const;
+
+ private:
+  static int SharedCount(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b);
+
+  OuterOptions options_;
+  bool valid_options_ = true;
+  T tol_{0};
+  std::vector<Point> vertices_;
+  std::vector<std::vector<std::uint64_t>> incidence_;
+  std::vector<Halfspace3<T>> halfspaces_;
+  std::uint64_t next_id_ = 0;
+  // Workspace reused across cuts.
+  std::vector<T> slack_;
+  std::vector<Point> new_vertices_;
+  std::vector<std::vector<std::uint64_t>> new_incidence_;
+  std::vector<int> count_;
+};
+
+// ------------------------------------------------------------------------------------------------
+// Implementation.
+
+template <class T>
+OuterPolytope3<T>::OuterPolytope3(const Point& box_min, const Point& box_max,
+                                  const OuterOptions& options)
+    : options_(options) {
+  if (!AllFinite(box_min)) throw std::invalid_argument("box_min is not finite");
+  if (!AllFinite(box_max)) throw std::invalid_argument("box_max is not finite");
+  for (int k = 0; k < 3; ++k) {
+    if (!(box_min[k] < box_max[k])) {
+      throw std::invalid_argument("box_min must be < box_max in every coordinate");
+    }
+  }
+  std::string why;
+  valid_options_ = options_.Validate(&why);
+  if constexpr (NumberTraits<T>::kExact) {
+    tol_ = T(0);
+  } else {
+    tol_ = NumberTraits<T>::Tolerance(options_.relative_tolerance,
+                                      std::sqrt(SquaredNorm(box_max - box_min)));
+  }
+  for (int face = 0; face < 6; ++face) {
+    const int axis = face / 2;
+    const bool upper = face % 2 == 1;
+    Halfspace3<T> h;
+    h.normal[axis] = upper ? T(1) : T(-1);
+    h.offset = upper ? box_max[axis] : T(-box_min[axis]);
+    h.id = next_id_++;
+    h.origin = HalfspaceOrigin::kBox;
+    h.box_face = face;
+    h.tag = face;
+    halfspaces_.push_back(h);
+  }
+  for (int k = 0; k < 8; ++k) {
+    Point v;
+    std::vector<std::uint64_t> inc;
+    for (int axis = 0; axis < 3; ++axis) {
+      const bool upper = (k >> axis) & 1;
+      v[axis] = upper ? box_max[axis] : box_min[axis];
+      inc.push_back(static_cast<std::uint64_t>(2 * axis + (upper ? 1 : 0)));
+    }
+    vertices_.push_back(v);
+    incidence_.push_back(inc);  // ascending: axis-major ids
+  }
+}
+
+template <class T>
+int OuterPolytope3<T>::SharedCount(const std::vector<std::uint64_t>& a,
+                                   const std::vector<std::uint64_t>& b) {
+  int n = 0;
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (a[i] < b[j]) {
+      ++i;
+    } else if (b[j] < a[i]) {
+      ++j;
+    } else {
+      ++n, ++i, ++j;
+    }
+  }
+  return n;
+}
+
+template <class T>
+CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std::int64_t tag) {
+  if (!AllFinite(normal_in)) throw std::invalid_argument("normal is not finite");
+  if constexpr (!NumberTraits<T>::kExact) {
+    if (!IsFinite(offset_in)) throw std::invalid_argument("offset is not finite");
+  }
+  if (normal_in == Point()) throw std::invalid_argument("normal is zero");
+  CutResult result;
+  if (!valid_options_) return result;
+  Point normal = normal_in;
+  T offset = offset_in;
+  if constexpr (!NumberTraits<T>::kExact) {
+    const double len = std::sqrt(SquaredNorm(normal));
+    normal = normal / len;
+    offset = offset / len;
+  }
+  result.status = CutStatus::kEmpty;
+  if (vertices_.empty()) return result;
+  const std::size_t nv = vertices_.size();
+  slack_.resize(nv);
+  int n_out = 0, n_in = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    slack_[v] = Dot(normal, vertices_[v]) - offset;
+    if (tol_ < slack_[v]) {
+      ++n_out;
+    } else if (slack_[v] < -tol_) {
+      ++n_in;
+    }
+  }
+  if (n_out == 0) {
+    result.status = CutStatus::kRedundant;
+    return result;
+  }
+  if (n_in == 0) {
+    vertices_.clear();
+    incidence_.clear();
+    halfspaces_.clear();
+    return result;
+  }
+  const std::uint64_t id = next_id_++;
+  new_vertices_.clear();
+  // Keep the incidence vectors' storage across cuts: only grow the pool.
+  std::size_t used = 0;
+  auto next_incidence = [&]() -> std::vector<std::uint64_t>& {
+    if (used == new_incidence_.size()) new_incidence_.emplace_back();
+    std::vector<std::uint64_t>& inc = new_incidence_[used++];
+    inc.clear();
+    return inc;
+  };
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (tol_ < slack_[v]) continue;
+    new_vertices_.push_back(vertices_[v]);
+    std::vector<std::uint64_t>& inc = next_incidence();
+    inc = incidence_[v];
+    if (!(slack_[v] < -tol_)) inc.push_back(id);  // on the plane
+  }
+  for (std::size_t u = 0; u < nv; ++u) {
+    if (!(slack_[u] < -tol_)) continue;
+    for (std::size_t w = 0; w < nv; ++w) {
+      if (!(tol_ < slack_[w])) continue;
+      if (SharedCount(incidence_[u], incidence_[w]) < 2) continue;
+      // x = u + t (w − u) with t = s_u / (s_u − s_w) ∈ (0, 1): the point of the edge on the plane.
+      const T t = slack_[u] / (slack_[u] - slack_[w]);
+      new_vertices_.push_back(vertices_[u] + t * (vertices_[w] - vertices_[u]));
+      std::vector<std::uint64_t>& inc = next_incidence();
+      std::set_intersection(incidence_[u].begin(), incidence_[u].end(), incidence_[w].begin(),
+                            incidence_[w].end(), std::back_inserter(inc));
+      inc.push_back(id);
+      ++result.vertices_added;
+    }
+  }
+  result.vertices_removed = n_out;
+  Halfspace3<T> h;
+  h.normal = normal;
+  h.offset = offset;
+  h.id = id;
+  h.origin = HalfspaceOrigin::kCut;
+  h.tag = tag;
+  halfspaces_.push_back(h);
+  vertices_.swap(new_vertices_);
+  incidence_.resize(used);
+  for (std::size_t v = 0; v < used; ++v) incidence_[v].swap(new_incidence_[v]);
+  // Drop the halfspaces that no longer carry a 2D face (fewer than 3 vertices).
+  count_.assign(halfspaces_.size(), 0);
+  for (const auto& inc : incidence_) {
+    for (std::uint64_t f : inc) ++count_[FindHalfspace(f)];
+  }
+  bool any_dropped = false;
+  for (int c : count_) any_dropped |= c < 3;
+  if (any_dropped) {
+    std::vector<std::uint64_t> dropped;
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < halfspaces_.size(); ++k) {
+      if (count_[k] < 3) {
+        dropped.push_back(halfspaces_[k].id);
+      } else {
+        halfspaces_[w++] = halfspaces_[k];
+      }
+    }
+    halfspaces_.resize(w);
+    for (auto& inc : incidence_) {
+      inc.erase(std::remove_if(inc.begin(), inc.end(),
+                               [&](std::uint64_t f) {
+                                 return std::binary_search(dropped.begin(), dropped.end(), f);
+                               }),
+                inc.end());
+    }
+  }
+  result.status = CutStatus::kCut;
+  result.id = id;
+  return result;
+}
+
+template <class T>
+int OuterPolytope3<T>::FindHalfspace(std::uint64_t id) const {
+  auto it = std::lower_bound(halfspaces_.begin(), halfspaces_.end(), id,
+                             [](const Halfspace3<T>& h, std::uint64_t v) { return h.id < v; });
+  if (it == halfspaces_.end() || it->id != id) return -1;
+  return static_cast<int>(it - halfspaces_.begin());
+}
+
+template <class T>
+bool OuterPolytope3<T>::HasBoxFacet() const {
+  return std::any_of(halfspaces_.begin(), halfspaces_.end(),
+                     [](const Halfspace3<T>& h) { return h.origin == HalfspaceOrigin::kBox; });
+}
+
+template <class T>
+T OuterPolytope3<T>::MaxSlack(const Point& normal, const T& offset, int* argmax) const {
+  T best(0);
+  int arg = -1;
+  for (std::size_t v = 0; v < vertices_.size(); ++v) {
+    T s = Dot(normal, vertices_[v]) - offset;
+    if (arg < 0 || best < s) best = s, arg = static_cast<int>(v);
+  }
+  if (argmax) *argmax = arg;
+  return best;
+}
+
+template <class T>
+Polytope3<T> OuterPolytope3<T>::ToPolytope() const {
+  Polytope3<T> out;
+  out.vertices = vertices_;
+  out.halfspaces = halfspaces_;
+  std::vector<int> on;
+  std::vector<char> used;
+  for (const Halfspace3<T>& h : halfspaces_) {
+    on.clear();
+    for (std::size_t v = 0; v < vertices_.size(); ++v) {
+      if (std::binary_search(incidence_[v].begin(), incidence_[v].end(), h.id)) {
+        on.push_back(static_cast<int>(v));
+      }
+    }
+    // Chain the face's vertices: consecutive ones share this facet and one more (an edge).
+    std::vector<int> face;
+    used.assign(on.size(), 0);
+    std::size_t cur = 0;
+    used[0] = 1;
+    face.push_back(on[0]);
+    for (std::size_t step = 1; step < on.size(); ++step) {
+      std::size_t next = on.size();
+      for (std::size_t k = 0; k < on.size(); ++k) {
+        if (!used[k] && SharedCount(incidence_[on[cur]], incidence_[on[k]]) >= 2) {
+          next = k;
+          break;
+        }
+      }
+      if (next == on.size()) break;
+      used[next] = 1;
+      face.push_back(on[next]);
+      cur = next;
+    }
+    // Orientation: the area vector Σ (v_k − v_0) × (v_{k+1} − v_0) must point along the outward normal.
+    Point newell;
+    const Point& o = vertices_[face[0]];
+    for (std::size_t k = 1; k + 1 < face.size(); ++k) {
+      newell = newell + Cross(vertices_[face[k]] - o, vertices_[face[k + 1]] - o);
+    }
+    if (Dot(newell, h.normal) < T(0)) std::reverse(face.begin(), face.end());
+    out.faces.push_back(std::move(face));
+  }
+  return out;
+}
+
+extern template class OuterPolytope3<double>;
+
+}  // namespace polystance::geometry
