@@ -4,6 +4,7 @@
 #include <string>
 
 #include "polystance/geometry/convex_hull_3.h"
+#include "polystance/geometry/hv_conversion.h"
 #include "polystance/geometry/outer_polytope_3.h"
 #include "polystance/geometry/polytope_3.h"
 
@@ -46,6 +47,17 @@ std::string ToString(CutStatus status) {
     case CutStatus::kRedundant: return "redundant";
     case CutStatus::kEmpty: return "empty";
     case CutStatus::kInvalidOptions: return "invalid_options";
+  }
+  return "unknown";
+}
+
+std::string ToString(ConversionStatus status) {
+  switch (status) {
+    case ConversionStatus::kNotRun: return "not_run";
+    case ConversionStatus::kOk: return "ok";
+    case ConversionStatus::kEmpty: return "empty";
+    case ConversionStatus::kDegenerate: return "degenerate";
+    case ConversionStatus::kInvalidOptions: return "invalid_options";
   }
   return "unknown";
 }
