@@ -1,6 +1,7 @@
 // Explicit instantiations for double, so that users of the headers do not re-instantiate them.
 
 #include "polystance/geometry/convex_hull_3.h"
+#include "polystance/geometry/double_description.h"
 #include "polystance/geometry/hv_conversion.h"
 #include "polystance/geometry/outer_polytope_3.h"
 
@@ -14,5 +15,7 @@ template HalfspaceIntersection3<double> IntersectHalfspaces(const std::vector<Ha
 template PointsHull3<double> HullOfPoints(const std::vector<Vec3d>&, const HullOptions&);
 template Polytope3d ToDoublePolytope(const Polytope3<double>&);
 template double PolytopeVolume(const Polytope3<double>&);
+template ConeGenerators<double> ComputeConeGenerators(const ConeFaces<double>&, const DdOptions&);
+template ConeFaces<double> ComputeConeFaces(const ConeGenerators<double>&, const DdOptions&);
 
 }  // namespace polystance::geometry

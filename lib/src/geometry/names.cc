@@ -4,6 +4,7 @@
 #include <string>
 
 #include "polystance/geometry/convex_hull_3.h"
+#include "polystance/geometry/double_description.h"
 #include "polystance/geometry/hv_conversion.h"
 #include "polystance/geometry/outer_polytope_3.h"
 #include "polystance/geometry/polytope_3.h"
@@ -60,6 +61,28 @@ std::string ToString(ConversionStatus status) {
     case ConversionStatus::kInvalidOptions: return "invalid_options";
   }
   return "unknown";
+}
+
+std::string ToString(DdStatus status) {
+  switch (status) {
+    case DdStatus::kNotRun: return "not_run";
+    case DdStatus::kOk: return "ok";
+    case DdStatus::kTooManyRays: return "too_many_rays";
+    case DdStatus::kInvalidOptions: return "invalid_options";
+  }
+  return "unknown";
+}
+
+bool DdOptions::Validate(std::string* why) const {
+  if (!(std::isfinite(relative_tolerance) && relative_tolerance >= 0.0 && relative_tolerance < 1e-2)) {
+    if (why) *why = "relative_tolerance must be finite and in [0, 1e-2)";
+    return false;
+  }
+  if (max_rays < 1) {
+    if (why) *why = "max_rays must be >= 1";
+    return false;
+  }
+  return true;
 }
 
 bool OuterOptions::Validate(std::string* why) const {
