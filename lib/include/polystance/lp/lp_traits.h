@@ -1,0 +1,38 @@
+#pragma once
+/// \file Number-type traits of the simplex: how to test finiteness, take |x|, and the default
+/// tolerances. A new Scalar (e.g. an exact rational, issue 4) plugs in by specialising this struct;
+/// an exact type sets every tolerance to zero.
+
+#include <cmath>
+#include <limits>
+
+namespace polystance {
+
+template <class Scalar>
+struct LpScalarTraits;  // specialise for each number type the solver is instantiated with
+
+template <>
+struct LpScalarTraits<double> {
+  static constexpr bool kExact = false;
+  static double Infinity() { return std::numeric_limits<double>::infinity(); }
+  static bool IsFinite(double x) { return std::isfinite(x); }
+  static bool IsNan(double x) { return std::isnan(x); }
+  static double Abs(double x) { return std::abs(x); }
+  static double ToDouble(double x) { return x; }
+  /// Row equilibration factor for a row whose largest |entry| is `row_max`: 2^−round(log2 row_max)
+  /// (1 for a zero row). An exact type may return 1.
+  static double RowScale(double row_max) {
+    if (!(row_max > 0.0) || !std::isfinite(row_max)) return 1.0;
+    return std::ldexp(1.0, -static_cast<int>(std::lround(std::log2(row_max))));
+  }
+  // Default tolerances, used as the defaults of Simplex<double>::Options (see there for formulas).
+  static double PrimalFeasibilityTolerance() { return 1e-9; }
+  static double OptimalityTolerance() { return 1e-9; }
+  static double PivotTolerance() { return 1e-9; }
+  static double SingularTolerance() { return 1e-11; }
+  static double ResidualTolerance() { return 1e-9; }
+  static double PivotAgreementTolerance() { return 1e-7; }
+  static double DegenerateStepTolerance() { return 1e-12; }
+};
+
+}  // namespace polystance

@@ -1,0 +1,165 @@
+#pragma once
+/// \file Dense bounded-variable revised primal simplex (spec/lp.md, LP-001…LP-012).
+///
+/// Solves  min cᵀx  s.t.  A x = b,  l ≤ x ≤ u  on the extended system [A I](x; a) = b whose m
+/// artificial columns a are fixed at 0. A composite phase 1 minimises the sum of the bound
+/// violations of the basic variables from whatever basis the solve starts with (the artificial
+/// basis when cold, the previous optimal basis when warm), so the same loop serves a cold start,
+/// a warm start after an objective change (already feasible: phase 1 takes 0 pivots) and a warm
+/// start after a bound change. The basis is kept as a dense LU with partial pivoting plus
+/// product-form eta updates. Every array the pivot loop touches is allocated by Load().
+
+#include <string>
+#include <vector>
+
+#include "polystance/lp/lp_problem.h"
+
+namespace polystance {
+
+template <class Scalar>
+class Simplex {
+ public:
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Traits = LpScalarTraits<Scalar>;
+
+  enum class Pricing { kDantzig, kBland };
+
+  /// Tolerances and rules (LP-010). Defaults come from LpScalarTraits<Scalar>.
+  struct Options {
+    /// δ: basic x_j is feasible iff l_j − δ(1 + |l_j|) ≤ x_j ≤ u_j + δ(1 + |u_j|); also Harris' relaxation.
+    Scalar primal_feasibility_tolerance = Traits::PrimalFeasibilityTolerance();
+    /// τ: nonbasic j may enter iff d_j = c_j − yᵀA_j < −τ·max(1, ‖c‖∞) at lower (> at upper, |d_j| > … if free).
+    Scalar optimality_tolerance = Traits::OptimalityTolerance();
+    /// The ratio test ignores α_i = (B⁻¹A_q)_i with |α_i| ≤ this · max(1, ‖α‖∞).
+    Scalar pivot_tolerance = Traits::PivotTolerance();
+    /// LU calls a basis column dependent when its best pivot is ≤ this · max(1, ‖B_k‖∞) (then repaired, LP-011).
+    Scalar singular_tolerance = Traits::SingularTolerance();
+    /// Refactorize when ‖B x_B − (b − N x_N)‖∞ > this · (1 + ‖b‖∞ + ‖N x_N‖∞ + ‖B‖∞‖x_B‖∞).
+    Scalar residual_tolerance = Traits::ResidualTolerance();
+    /// Refactorize when the pivot from FTRAN and from BTRAN disagree: |α_r − (e_rᵀB⁻¹)A_q| > this · (1 + |α_r|).
+    Scalar pivot_agreement_tolerance = Traits::PivotAgreementTolerance();
+    /// A pivot is degenerate when its step θ ≤ this · (1 + |x_q|).
+    Scalar degenerate_step_tolerance = Traits::DegenerateStepTolerance();
+    /// Eta updates before a scheduled refactorization (B = LU after this many basis changes).
+    int refactor_interval = 64;
+    /// ‖B x_B − (b − N x_N)‖∞ is recomputed every this many iterations (and after optimality).
+    int residual_check_interval = 16;
+    /// Bland's rule (smallest index enters and leaves) after this many consecutive degenerate
+    /// pivots, until the next non-degenerate one (LP-005).
+    int degenerate_pivots_before_bland = 20;
+    /// false disables the switch to Bland's rule (for tests that show cycling).
+    bool anti_cycling = true;
+    /// Harris' two-pass ratio test (largest |α_i| among ratios within the δ-relaxed minimum); else textbook.
+    bool harris_ratio_test = true;
+    Pricing pricing = Pricing::kDantzig;
+    /// Cap on iterations = pivots + bound flips.
+    int max_iterations = 100000;
+
+    /// False, with the reason in *why, when a tolerance is negative, NaN or ≥ 1, or a count is out of range.
+    bool Validate(std::string* why) const;
+  };
+
+  /// Outcome of Solve (LP-002): status, message, evidence, counters.
+  struct Summary {
+    LpStatus status = LpStatus::kNotRun;
+    std::string message = "Simplex::Solve was not called.";
+    Scalar objective = Scalar(0);  ///< cᵀx
+    Vector x;               ///< primal point (optimal; the last iterate otherwise), n
+    Vector y;               ///< row duals, m: optimal ⇒ d = c − Aᵀy satisfies the sign conditions
+    Vector reduced_costs;   ///< d = c − Aᵀy, n
+    Vector farkas;          ///< infeasible: y with yᵀb > h(Aᵀy), ‖y‖∞ = 1 (LP-008)
+    Vector ray;             ///< unbounded: d with Ad = 0, in the bounds' recession cone, cᵀd < 0, ‖d‖∞ = 1 (LP-009)
+    LpBasis basis;          ///< final basis (optimal: an optimal basis to warm start from)
+    int iterations = 0;          ///< pivots + bound flips, both phases
+    int pivots = 0;              ///< basis changes
+    int bound_flips = 0;         ///< the entering variable moved to its other bound, basis unchanged
+    int phase1_iterations = 0;   ///< iterations spent while some basic variable was infeasible
+    int degenerate_pivots = 0;
+    int bland_pivots = 0;        ///< iterations chosen by Bland's rule
+    int refactorizations = 0;
+    int basis_repairs = 0;       ///< dependent basis columns replaced by artificials (LP-011)
+    bool warm_start = false;     ///< the solve began from an existing basis
+    double max_residual = 0.0;   ///< largest relative ‖B x_B − (b − N x_N)‖∞ seen at a check
+    double time_ms = 0.0;
+
+    std::string BriefReport() const;
+    std::string FullReport() const;
+  };
+
+  Simplex() = default;
+  explicit Simplex(const Options& options) : options_(options) {}
+
+  const Options& options() const { return options_; }
+  /// Takes effect at the next Solve (which reallocates the eta file if refactor_interval grew).
+  void set_options(const Options& options) { options_ = options; }
+
+  /// Copies the problem, allocates the workspace and forgets any basis (next solve is cold).
+  /// Throws std::invalid_argument per LpProblem::CheckContract.
+  void Load(const LpProblem<Scalar>& problem);
+  const LpProblem<Scalar>& problem() const { return problem_; }
+
+  /// Replaces c and keeps the basis: the next Solve is warm and skips phase 1 (LP-004).
+  /// Throws std::invalid_argument (`c`) on a size mismatch or non-finite entry.
+  void SetObjective(const Vector& c);
+  /// Replaces the bounds of variable j and keeps the basis (a nonbasic j moves to its nearest
+  /// finite bound); the next Solve starts with phase 1 if the basis became infeasible.
+  void SetVariableBounds(Eigen::Index j, const Scalar& lower, const Scalar& upper);
+  /// Starts the next Solve from `basis` (LP-006). Throws std::invalid_argument (`basis`) when sizes
+  /// are wrong, the basic count is not m, or a nonbasic status names an infinite bound.
+  void SetBasis(const LpBasis& basis);
+  /// The next Solve starts cold from the artificial basis.
+  void ResetBasis() { has_basis_ = false; }
+  bool has_basis() const { return has_basis_; }
+
+  /// Solves from the current basis (warm) or the artificial basis (cold) and fills *summary.
+  /// With invalid options returns kInvalidOptions without running. Never throws for a
+  /// mathematical outcome. Reusing the same *summary makes a solve allocation-free (LP-012).
+  LpStatus Solve(Summary* summary);
+
+ private:
+  using Index = Eigen::Index;
+  bool IsFixed(Index j) const { return !(lower_[j] < upper_[j]); }
+  bool HasLower(Index j) const { return Traits::IsFinite(lower_[j]); }
+  bool HasUpper(Index j) const { return Traits::IsFinite(upper_[j]); }
+  Scalar ColumnDot(Index j, const Vector& v) const;
+  void CrashBasis();
+  void PlaceNonbasic(Index j);
+  bool Factorize();
+  void Ftran(Vector& v);  // v ← B⁻¹v
+  void Btran(Vector& v);  // v ← B⁻ᵀv
+  void ComputeBasicValues();
+  Scalar BasicResidual();
+  Scalar PhaseCosts(bool* phase1);
+  void ExportBasis(LpBasis* basis) const;
+
+  Options options_;
+  LpProblem<Scalar> problem_;
+  bool has_problem_ = false;
+  bool has_basis_ = false;
+  bool factor_valid_ = false;
+  Index m_ = 0, n_ = 0, total_ = 0;  // total_ = n + m (structural then artificial)
+
+  Matrix a_;                     // R A: rows equilibrated by powers of two
+  Vector b_, row_scale_;         // R b and diag(R)
+  Vector lower_, upper_, cost_;  // extended bounds and costs, total_
+  Vector x_;                     // values of all variables, total_
+  std::vector<VariableStatus> status_;
+  std::vector<Index> basic_;     // basic_[k]: variable at basis position k
+  std::vector<Index> position_;  // position_[j]: basis position of j, or −1
+
+  Matrix lu_;                   // P B_0 = L U, unit L below the diagonal, U on and above
+  std::vector<Index> perm_;     // row k of P B_0 is row perm_[k] of B_0
+  Matrix eta_alpha_;            // m × refactor_interval: α columns of the eta file
+  std::vector<Index> eta_row_;  // pivot position of each eta
+  int eta_count_ = 0;
+
+  Vector y_, d_, alpha_, rho_, rhs_, work_, basic_cost_, col_scale_;
+  Scalar b_norm_ = Scalar(0), c_norm_ = Scalar(0);
+  int refactorizations_ = 0, repairs_ = 0;
+  double max_residual_ = 0.0;
+};
+
+extern template class Simplex<double>;
+
+}  // namespace polystance

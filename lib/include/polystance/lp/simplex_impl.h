@@ -1,0 +1,743 @@
+#pragma once
+/// \file Template definitions of Simplex<Scalar>. Included by the translation unit that
+/// instantiates a number type (lib/src/lp/simplex.cc for double).
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+#include "polystance/lp/simplex.h"
+
+namespace polystance {
+
+template <class Scalar>
+bool Simplex<Scalar>::Options::Validate(std::string* why) const {
+  auto bad = [why](const char* reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  auto tolerance_ok = [](const Scalar& t) { return !Traits::IsNan(t) && t >= Scalar(0) && t < Scalar(1); };
+  if (!tolerance_ok(primal_feasibility_tolerance)) return bad("primal_feasibility_tolerance: must be in [0, 1)");
+  if (!tolerance_ok(optimality_tolerance)) return bad("optimality_tolerance: must be in [0, 1)");
+  if (!tolerance_ok(pivot_tolerance)) return bad("pivot_tolerance: must be in [0, 1)");
+  if (!tolerance_ok(singular_tolerance)) return bad("singular_tolerance: must be in [0, 1)");
+  if (!tolerance_ok(residual_tolerance)) return bad("residual_tolerance: must be in [0, 1)");
+  if (!tolerance_ok(pivot_agreement_tolerance)) return bad("pivot_agreement_tolerance: must be in [0, 1)");
+  if (!tolerance_ok(degenerate_step_tolerance)) return bad("degenerate_step_tolerance: must be in [0, 1)");
+  if (refactor_interval < 1 || refactor_interval > 100000) return bad("refactor_interval: must be in [1, 100000]");
+  if (residual_check_interval < 1) return bad("residual_check_interval: must be >= 1");
+  if (degenerate_pivots_before_bland < 1) return bad("degenerate_pivots_before_bland: must be >= 1");
+  if (max_iterations < 0) return bad("max_iterations: must be >= 0");
+  if (why) why->clear();
+  return true;
+}
+
+template <class Scalar>
+void Simplex<Scalar>::Load(const LpProblem<Scalar>& problem) {
+  problem.CheckContract();
+  problem_ = problem;
+  m_ = problem.rows();
+  n_ = problem.cols();
+  total_ = n_ + m_;
+  lower_.resize(total_);
+  upper_.resize(total_);
+  cost_.resize(total_);
+  for (Index j = 0; j < n_; ++j) {
+    lower_[j] = problem.lower[j];
+    upper_[j] = problem.upper[j];
+    cost_[j] = problem.c[j];
+  }
+  for (Index j = n_; j < total_; ++j) lower_[j] = upper_[j] = cost_[j] = Scalar(0);
+  // Row equilibration R = diag(2^−e_i), max_j |(RA)_ij| ∈ [1/√2, √2): exact in binary floating
+  // point, so it changes no solution, only which tolerances bite (LP-003).
+  a_ = problem.A;
+  b_ = problem.b;
+  row_scale_.resize(m_);
+  for (Index i = 0; i < m_; ++i) {
+    Scalar row_max(0);
+    for (Index j = 0; j < n_; ++j) row_max = std::max(row_max, Traits::Abs(a_(i, j)));
+    row_scale_[i] = Traits::RowScale(row_max);
+    a_.row(i) *= row_scale_[i];
+    b_[i] *= row_scale_[i];
+  }
+  x_ = Vector::Zero(total_);
+  status_.assign(total_, VariableStatus::kAtLower);
+  basic_.assign(m_, 0);
+  position_.assign(total_, -1);
+  lu_.resize(m_, m_);
+  perm_.assign(m_, 0);
+  eta_alpha_.resize(m_, options_.refactor_interval > 0 ? options_.refactor_interval : 1);
+  eta_row_.assign(eta_alpha_.cols(), 0);
+  eta_count_ = 0;
+  y_.resize(m_);
+  d_ = Vector::Zero(total_);
+  alpha_.resize(m_);
+  rho_.resize(m_);
+  rhs_.resize(m_);
+  work_.resize(m_);
+  basic_cost_.resize(m_);
+  col_scale_.resize(m_);
+  b_norm_ = c_norm_ = Scalar(0);
+  for (Index i = 0; i < m_; ++i) b_norm_ = std::max(b_norm_, Traits::Abs(b_[i]));
+  for (Index j = 0; j < n_; ++j) c_norm_ = std::max(c_norm_, Traits::Abs(problem.c[j]));
+  has_problem_ = true;
+  has_basis_ = false;
+  factor_valid_ = false;
+}
+
+template <class Scalar>
+void Simplex<Scalar>::SetObjective(const Vector& c) {
+  if (!has_problem_) throw std::invalid_argument("problem: Simplex::Load was not called");
+  if (c.size() != n_) throw std::invalid_argument("c: must have " + std::to_string(n_) + " entries");
+  for (Index j = 0; j < n_; ++j)
+    if (!Traits::IsFinite(c[j])) throw std::invalid_argument("c: entry " + std::to_string(j) + " is not finite");
+  problem_.c = c;
+  c_norm_ = Scalar(0);
+  for (Index j = 0; j < n_; ++j) {
+    cost_[j] = c[j];
+    c_norm_ = std::max(c_norm_, Traits::Abs(c[j]));
+  }
+}
+
+template <class Scalar>
+void Simplex<Scalar>::SetVariableBounds(Index j, const Scalar& lower, const Scalar& upper) {
+  if (!has_problem_) throw std::invalid_argument("problem: Simplex::Load was not called");
+  if (j < 0 || j >= n_) throw std::invalid_argument("j: must be in [0, " + std::to_string(n_) + ")");
+  if (Traits::IsNan(lower) || (!Traits::IsFinite(lower) && lower > Scalar(0)))
+    throw std::invalid_argument("lower: must be finite or -inf");
+  if (Traits::IsNan(upper) || (!Traits::IsFinite(upper) && upper < Scalar(0)))
+    throw std::invalid_argument("upper: must be finite or +inf");
+  if (lower > upper) throw std::invalid_argument("lower: exceeds upper");
+  problem_.lower[j] = lower_[j] = lower;
+  problem_.upper[j] = upper_[j] = upper;
+  if (has_basis_ && status_[j] != VariableStatus::kBasic) {
+    if (status_[j] == VariableStatus::kAtUpper && HasUpper(j)) {
+      x_[j] = upper_[j];
+    } else {
+      PlaceNonbasic(j);
+    }
+  }
+}
+
+template <class Scalar>
+void Simplex<Scalar>::SetBasis(const LpBasis& basis) {
+  if (!has_problem_) throw std::invalid_argument("problem: Simplex::Load was not called");
+  if (static_cast<Index>(basis.structural.size()) != n_ || static_cast<Index>(basis.artificial.size()) != m_)
+    throw std::invalid_argument("basis: needs " + std::to_string(n_) + " structural and " + std::to_string(m_) +
+                                " artificial statuses");
+  Index basic_count = 0;
+  for (Index j = 0; j < total_; ++j) {
+    const VariableStatus st = j < n_ ? basis.structural[j] : basis.artificial[j - n_];
+    if (st == VariableStatus::kBasic) {
+      ++basic_count;
+    } else if (j < n_) {
+      if (st == VariableStatus::kAtLower && !HasLower(j))
+        throw std::invalid_argument("basis: structural " + std::to_string(j) + " at an infinite lower bound");
+      if (st == VariableStatus::kAtUpper && !HasUpper(j))
+        throw std::invalid_argument("basis: structural " + std::to_string(j) + " at an infinite upper bound");
+      if (st == VariableStatus::kFree && (HasLower(j) || HasUpper(j)))
+        throw std::invalid_argument("basis: structural " + std::to_string(j) + " is free but has a finite bound");
+    } else if (st == VariableStatus::kFree) {
+      throw std::invalid_argument("basis: an artificial variable cannot be free");
+    }
+  }
+  if (basic_count != m_)
+    throw std::invalid_argument("basis: has " + std::to_string(basic_count) + " basic variables, needs " +
+                                std::to_string(m_));
+  Index k = 0;
+  for (Index j = 0; j < total_; ++j) {
+    const VariableStatus st = j < n_ ? basis.structural[j] : basis.artificial[j - n_];
+    status_[j] = st;
+    position_[j] = -1;
+    switch (st) {
+      case VariableStatus::kBasic:
+        basic_[k] = j;
+        position_[j] = k++;
+        break;
+      case VariableStatus::kAtLower: x_[j] = lower_[j]; break;
+      case VariableStatus::kAtUpper: x_[j] = upper_[j]; break;
+      case VariableStatus::kFree: x_[j] = Scalar(0); break;
+    }
+  }
+  has_basis_ = true;
+  factor_valid_ = false;
+}
+
+template <class Scalar>
+Scalar Simplex<Scalar>::ColumnDot(Index j, const Vector& v) const {
+  if (j < n_) return a_.col(j).dot(v);
+  return v[j - n_];
+}
+
+template <class Scalar>
+void Simplex<Scalar>::PlaceNonbasic(Index j) {
+  if (HasLower(j)) {
+    status_[j] = VariableStatus::kAtLower;
+    x_[j] = lower_[j];
+  } else if (HasUpper(j)) {
+    status_[j] = VariableStatus::kAtUpper;
+    x_[j] = upper_[j];
+  } else {
+    status_[j] = VariableStatus::kFree;
+    x_[j] = Scalar(0);
+  }
+}
+
+template <class Scalar>
+void Simplex<Scalar>::CrashBasis() {
+  for (Index j = 0; j < n_; ++j) {
+    position_[j] = -1;
+    PlaceNonbasic(j);
+  }
+  for (Index i = 0; i < m_; ++i) {
+    basic_[i] = n_ + i;
+    position_[n_ + i] = i;
+    status_[n_ + i] = VariableStatus::kBasic;
+  }
+  factor_valid_ = false;
+}
+
+// Dense LU of the basis with partial pivoting, P B = L U. A column without an acceptable pivot
+// is dependent on the previous ones: it leaves the basis and the artificial of a row not yet
+// pivoted takes its place; that column is e_k in the permuted, partially eliminated system (LP-011).
+template <class Scalar>
+bool Simplex<Scalar>::Factorize() {
+  for (Index k = 0; k < m_; ++k) {
+    const Index j = basic_[k];
+    if (j < n_) {
+      lu_.col(k) = a_.col(j);
+    } else {
+      lu_.col(k).setZero();
+      lu_(j - n_, k) = Scalar(1);
+    }
+    Scalar scale(1);
+    for (Index i = 0; i < m_; ++i) scale = std::max(scale, Traits::Abs(lu_(i, k)));
+    col_scale_[k] = scale;
+    perm_[k] = k;
+  }
+  for (Index k = 0; k < m_; ++k) {
+    Index p = k;
+    Scalar best = Traits::Abs(lu_(k, k));
+    for (Index i = k + 1; i < m_; ++i) {
+      const Scalar v = Traits::Abs(lu_(i, k));
+      if (v > best) {
+        best = v;
+        p = i;
+      }
+    }
+    if (!(best > options_.singular_tolerance * col_scale_[k])) {
+      // Repair: at least one row at positions ≥ k has its artificial outside the basis.
+      p = -1;
+      for (Index i = k; i < m_ && p < 0; ++i)
+        if (position_[n_ + perm_[i]] < 0) p = i;
+      if (p < 0) return false;  // cannot happen: counted in LP-011
+      const Index displaced = basic_[k];
+      const Index artificial = n_ + perm_[p];
+      position_[displaced] = -1;
+      if (HasLower(displaced) || HasUpper(displaced)) {
+        const bool to_upper = HasUpper(displaced) &&
+                              (!HasLower(displaced) || Traits::Abs(x_[displaced] - upper_[displaced]) <
+                                                           Traits::Abs(x_[displaced] - lower_[displaced]));
+        status_[displaced] = to_upper ? VariableStatus::kAtUpper : VariableStatus::kAtLower;
+        x_[displaced] = to_upper ? upper_[displaced] : lower_[displaced];
+      } else {
+        status_[displaced] = VariableStatus::kFree;  // keeps its current value
+      }
+      basic_[k] = artificial;
+      position_[artificial] = k;
+      status_[artificial] = VariableStatus::kBasic;
+      if (p != k) {
+        lu_.row(k).swap(lu_.row(p));
+        std::swap(perm_[k], perm_[p]);
+      }
+      lu_.col(k).setZero();
+      lu_(k, k) = Scalar(1);
+      ++repairs_;
+      continue;
+    }
+    if (p != k) {
+      lu_.row(k).swap(lu_.row(p));
+      std::swap(perm_[k], perm_[p]);
+    }
+    const Scalar pivot = lu_(k, k);
+    for (Index i = k + 1; i < m_; ++i) lu_(i, k) /= pivot;
+    for (Index c = k + 1; c < m_; ++c) {
+      const Scalar ukc = lu_(k, c);
+      if (ukc == Scalar(0)) continue;
+      for (Index i = k + 1; i < m_; ++i) lu_(i, c) -= lu_(i, k) * ukc;
+    }
+  }
+  eta_count_ = 0;
+  factor_valid_ = true;
+  ++refactorizations_;
+  return true;
+}
+
+// v ← B⁻¹ v: B_0⁻¹ = U⁻¹ L⁻¹ P, then the etas in the order they were added.
+template <class Scalar>
+void Simplex<Scalar>::Ftran(Vector& v) {
+  Vector& w = work_;
+  for (Index k = 0; k < m_; ++k) w[k] = v[perm_[k]];
+  for (Index k = 0; k < m_; ++k) {
+    const Scalar wk = w[k];
+    if (wk == Scalar(0)) continue;
+    for (Index i = k + 1; i < m_; ++i) w[i] -= lu_(i, k) * wk;
+  }
+  for (Index k = m_ - 1; k >= 0; --k) {
+    w[k] /= lu_(k, k);
+    const Scalar wk = w[k];
+    if (wk == Scalar(0)) continue;
+    for (Index i = 0; i < k; ++i) w[i] -= lu_(i, k) * wk;
+  }
+  for (Index k = 0; k < m_; ++k) v[k] = w[k];
+  for (int e = 0; e < eta_count_; ++e) {
+    const Index r = eta_row_[e];
+    const Scalar t = v[r] / eta_alpha_(r, e);
+    v[r] = t;
+    if (t == Scalar(0)) continue;
+    for (Index i = 0; i < m_; ++i)
+      if (i != r) v[i] -= eta_alpha_(i, e) * t;
+  }
+}
+
+// v ← B⁻ᵀ v: the transposed etas in reverse order, then Uᵀ, Lᵀ and Pᵀ.
+template <class Scalar>
+void Simplex<Scalar>::Btran(Vector& v) {
+  for (int e = eta_count_ - 1; e >= 0; --e) {
+    const Index r = eta_row_[e];
+    Scalar s = v[r];
+    for (Index i = 0; i < m_; ++i)
+      if (i != r) s -= eta_alpha_(i, e) * v[i];
+    v[r] = s / eta_alpha_(r, e);
+  }
+  Vector& w = work_;
+  for (Index k = 0; k < m_; ++k) {
+    Scalar s = v[k];
+    for (Index i = 0; i < k; ++i) s -= lu_(i, k) * w[i];
+    w[k] = s / lu_(k, k);
+  }
+  for (Index k = m_ - 1; k >= 0; --k) {
+    Scalar s = w[k];
+    for (Index i = k + 1; i < m_; ++i) s -= lu_(i, k) * w[i];
+    w[k] = s;
+  }
+  for (Index k = 0; k < m_; ++k) v[perm_[k]] = w[k];
+}
+
+template <class Scalar>
+void Simplex<Scalar>::ComputeBasicValues() {
+  for (Index i = 0; i < m_; ++i) rhs_[i] = b_[i];
+  for (Index j = 0; j < n_; ++j) {
+    if (status_[j] == VariableStatus::kBasic) continue;
+    const Scalar xj = x_[j];
+    if (xj == Scalar(0)) continue;
+    for (Index i = 0; i < m_; ++i) rhs_[i] -= a_(i, j) * xj;
+  }
+  Ftran(rhs_);
+  for (Index k = 0; k < m_; ++k) x_[basic_[k]] = rhs_[k];
+}
+
+// ‖A x + a − b‖∞ relative to 1 + max_i (|b_i| + Σ_j |A_ij x_j|) (LP-003): the basis equations
+// B x_B = b − N x_N checked against the data.
+template <class Scalar>
+Scalar Simplex<Scalar>::BasicResidual() {
+  for (Index i = 0; i < m_; ++i) {
+    rhs_[i] = -b_[i];
+    work_[i] = Traits::Abs(b_[i]);
+  }
+  for (Index j = 0; j < n_; ++j) {
+    const Scalar xj = x_[j];
+    if (xj == Scalar(0)) continue;
+    for (Index i = 0; i < m_; ++i) {
+      const Scalar t = a_(i, j) * xj;
+      rhs_[i] += t;
+      work_[i] += Traits::Abs(t);
+    }
+  }
+  for (Index i = 0; i < m_; ++i) {
+    rhs_[i] += x_[n_ + i];
+    work_[i] += Traits::Abs(x_[n_ + i]);
+  }
+  Scalar res(0), scale(0);
+  for (Index i = 0; i < m_; ++i) {
+    res = std::max(res, Traits::Abs(rhs_[i]));
+    scale = std::max(scale, work_[i]);
+  }
+  const Scalar rel = res / (Scalar(1) + scale);
+  max_residual_ = std::max(max_residual_, Traits::ToDouble(rel));
+  return rel;
+}
+
+// Phase costs of the basic variables: −1 below its lower bound, +1 above its upper bound, 0
+// otherwise (composite phase 1); the true costs when every basic variable is feasible.
+template <class Scalar>
+Scalar Simplex<Scalar>::PhaseCosts(bool* phase1) {
+  const Scalar delta = options_.primal_feasibility_tolerance;
+  Scalar infeasibility(0);
+  *phase1 = false;
+  for (Index k = 0; k < m_; ++k) {
+    const Index j = basic_[k];
+    const Scalar xj = x_[j];
+    basic_cost_[k] = Scalar(0);
+    if (HasLower(j) && xj < lower_[j] - delta * (Scalar(1) + Traits::Abs(lower_[j]))) {
+      basic_cost_[k] = Scalar(-1);
+      infeasibility += lower_[j] - xj;
+      *phase1 = true;
+    } else if (HasUpper(j) && xj > upper_[j] + delta * (Scalar(1) + Traits::Abs(upper_[j]))) {
+      basic_cost_[k] = Scalar(1);
+      infeasibility += xj - upper_[j];
+      *phase1 = true;
+    }
+  }
+  if (!*phase1)
+    for (Index k = 0; k < m_; ++k) basic_cost_[k] = cost_[basic_[k]];
+  return infeasibility;
+}
+
+template <class Scalar>
+void Simplex<Scalar>::ExportBasis(LpBasis* basis) const {
+  basis->structural.assign(status_.begin(), status_.begin() + n_);
+  basis->artificial.assign(status_.begin() + n_, status_.end());
+}
+
+template <class Scalar>
+LpStatus Simplex<Scalar>::Solve(Summary* summary) {
+  if (summary == nullptr) throw std::invalid_argument("summary: must not be null");
+  const auto start = std::chrono::steady_clock::now();
+  Summary& s = *summary;
+  if (s.message.capacity() < 160) s.message.reserve(160);
+  s.iterations = s.pivots = s.bound_flips = s.phase1_iterations = 0;
+  s.degenerate_pivots = s.bland_pivots = s.refactorizations = s.basis_repairs = 0;
+  s.warm_start = false;
+  s.max_residual = 0.0;
+  std::string why;
+  if (!options_.Validate(&why)) {
+    s.status = LpStatus::kInvalidOptions;
+    s.message = why;
+    return s.status;
+  }
+  if (!has_problem_) throw std::invalid_argument("problem: Simplex::Load was not called");
+  const int interval = options_.refactor_interval;
+  if (eta_alpha_.cols() < interval) {
+    eta_alpha_.resize(m_, interval);
+    eta_row_.assign(interval, 0);
+    factor_valid_ = false;
+  }
+  refactorizations_ = repairs_ = 0;
+  max_residual_ = 0.0;
+  s.warm_start = has_basis_;
+  if (!has_basis_) {
+    CrashBasis();
+    has_basis_ = true;
+  }
+  if (!factor_valid_ || eta_count_ >= interval) Factorize();
+  ComputeBasicValues();
+
+  const Scalar delta = options_.primal_feasibility_tolerance;
+  const Scalar tau_phase2 = options_.optimality_tolerance * std::max(Scalar(1), c_norm_);
+  const Scalar tau_phase1 = options_.optimality_tolerance;
+  int consecutive_degenerate = 0;
+  int since_check = 0;
+  bool verified = false;  // the current values come from a fresh factorization
+  LpStatus status = LpStatus::kNotRun;
+  const char* message = "";
+  Index ray_entering = -1;
+  Scalar ray_sign(0);
+
+  auto refresh = [&] {
+    Factorize();
+    ComputeBasicValues();
+    since_check = 0;
+    verified = true;
+  };
+
+  for (;;) {
+    if (s.iterations >= options_.max_iterations) {
+      status = LpStatus::kIterationLimit;
+      message = "max_iterations reached";
+      break;
+    }
+    if (eta_count_ >= interval) {
+      Factorize();
+      ComputeBasicValues();
+    }
+    if (since_check >= options_.residual_check_interval) {
+      since_check = 0;
+      if (BasicResidual() > options_.residual_tolerance) {
+        refresh();
+        if (BasicResidual() > options_.residual_tolerance) {
+          status = LpStatus::kNumericalFailure;
+          message = "basis residual above residual_tolerance after refactorization";
+          break;
+        }
+      }
+    }
+    bool phase1 = false;
+    PhaseCosts(&phase1);
+    y_ = basic_cost_;
+    Btran(y_);
+
+    // Pricing: Dantzig (largest |d_j|) or Bland (smallest eligible index).
+    const bool bland = options_.pricing == Pricing::kBland ||
+                       (options_.anti_cycling && consecutive_degenerate >= options_.degenerate_pivots_before_bland);
+    const Scalar tau = phase1 ? tau_phase1 : tau_phase2;
+    Index q = -1;
+    Scalar dq(0), best(0);
+    for (Index j = 0; j < total_; ++j) {
+      const VariableStatus st = status_[j];
+      if (st == VariableStatus::kBasic || IsFixed(j)) continue;
+      const Scalar dj = (phase1 ? Scalar(0) : cost_[j]) - ColumnDot(j, y_);
+      d_[j] = dj;
+      const bool eligible = (st == VariableStatus::kAtLower && dj < -tau) ||
+                            (st == VariableStatus::kAtUpper && dj > tau) ||
+                            (st == VariableStatus::kFree && Traits::Abs(dj) > tau);
+      if (!eligible) continue;
+      if (bland) {
+        q = j;
+        dq = dj;
+        break;
+      }
+      if (Traits::Abs(dj) > best) {
+        best = Traits::Abs(dj);
+        q = j;
+        dq = dj;
+      }
+    }
+    if (q < 0) {
+      if (!verified) {
+        refresh();
+        continue;
+      }
+      if (BasicResidual() > options_.residual_tolerance) {
+        status = LpStatus::kNumericalFailure;
+        message = "basis residual above residual_tolerance at termination";
+        break;
+      }
+      status = phase1 ? LpStatus::kInfeasible : LpStatus::kOptimal;
+      message = phase1 ? "infeasible: phase 1 optimal with positive infeasibility" : "optimal";
+      break;
+    }
+
+    // FTRAN: α = B⁻¹ A_q; x_q moves by σθ, the basic variables by −σθα.
+    for (Index i = 0; i < m_; ++i) alpha_[i] = Scalar(0);
+    if (q < n_) {
+      for (Index i = 0; i < m_; ++i) alpha_[i] = a_(i, q);
+    } else {
+      alpha_[q - n_] = Scalar(1);
+    }
+    Ftran(alpha_);
+    const Scalar sigma = dq < Scalar(0) ? Scalar(1) : Scalar(-1);
+    Scalar alpha_max(0);
+    for (Index i = 0; i < m_; ++i) alpha_max = std::max(alpha_max, Traits::Abs(alpha_[i]));
+    const Scalar pivot_floor = options_.pivot_tolerance * std::max(Scalar(1), alpha_max);
+
+    // Ratio test. For basic i with a = σα_i ≠ 0 the blocking bound is the one x_i moves toward; in
+    // phase 1 an infeasible variable blocks where it becomes feasible and never on its far side.
+    auto blocking = [&](Index i, Scalar* ratio, Scalar* relaxed, bool* to_upper) -> bool {
+      const Scalar a = sigma * alpha_[i];
+      if (Traits::Abs(alpha_[i]) <= pivot_floor) return false;
+      const Index j = basic_[i];
+      const Scalar xj = x_[j];
+      const bool below = HasLower(j) && xj < lower_[j] - delta * (Scalar(1) + Traits::Abs(lower_[j]));
+      const bool above = HasUpper(j) && xj > upper_[j] + delta * (Scalar(1) + Traits::Abs(upper_[j]));
+      Scalar bound;
+      if (a > Scalar(0)) {  // x_j decreases
+        if (above) {
+          bound = upper_[j];
+          *to_upper = true;
+        } else if (below || !HasLower(j)) {
+          return false;
+        } else {
+          bound = lower_[j];
+          *to_upper = false;
+        }
+        *ratio = (xj - bound) / a;
+        *relaxed = (xj - bound + delta * (Scalar(1) + Traits::Abs(bound))) / a;
+      } else {  // x_j increases
+        if (below) {
+          bound = lower_[j];
+          *to_upper = false;
+        } else if (above || !HasUpper(j)) {
+          return false;
+        } else {
+          bound = upper_[j];
+          *to_upper = true;
+        }
+        *ratio = (bound - xj) / -a;
+        *relaxed = (bound - xj + delta * (Scalar(1) + Traits::Abs(bound))) / -a;
+      }
+      return true;
+    };
+    Index r = -1;
+    bool leave_to_upper = false;
+    Scalar theta(0);
+    Scalar ratio, relaxed;
+    bool to_upper = false;
+    if (options_.harris_ratio_test && !bland) {
+      bool any = false;
+      Scalar theta_max(0);
+      for (Index i = 0; i < m_; ++i) {
+        if (!blocking(i, &ratio, &relaxed, &to_upper)) continue;
+        if (!any || relaxed < theta_max) theta_max = relaxed;
+        any = true;
+      }
+      if (any) {
+        Scalar best_alpha(0);
+        for (Index i = 0; i < m_; ++i) {
+          if (!blocking(i, &ratio, &relaxed, &to_upper)) continue;
+          if (ratio <= theta_max && Traits::Abs(alpha_[i]) > best_alpha) {
+            best_alpha = Traits::Abs(alpha_[i]);
+            r = i;
+            theta = ratio;
+            leave_to_upper = to_upper;
+          }
+        }
+      }
+    } else {
+      // Textbook minimum ratio; ties go to the smallest variable index (Bland).
+      for (Index i = 0; i < m_; ++i) {
+        if (!blocking(i, &ratio, &relaxed, &to_upper)) continue;
+        if (r < 0 || ratio < theta || (ratio == theta && basic_[i] < basic_[r])) {
+          r = i;
+          theta = ratio;
+          leave_to_upper = to_upper;
+        }
+      }
+    }
+    if (theta < Scalar(0)) theta = Scalar(0);
+    bool flip = false;
+    if (HasLower(q) && HasUpper(q) && status_[q] != VariableStatus::kFree) {
+      const Scalar span = upper_[q] - lower_[q];
+      if (r < 0 || span <= theta) {
+        flip = true;
+        theta = span;
+      }
+    }
+    if (r < 0 && !flip) {
+      if (phase1) {
+        if (!verified) {
+          refresh();
+          continue;
+        }
+        status = LpStatus::kNumericalFailure;
+        message = "phase 1 found no blocking variable";
+        break;
+      }
+      status = LpStatus::kUnbounded;
+      message = "unbounded: improving ray with no blocking bound";
+      ray_entering = q;
+      ray_sign = sigma;
+      break;
+    }
+    if (!flip) {
+      // Accuracy: the pivot from the updated column must match the pivot row e_rᵀB⁻¹ times A_q.
+      for (Index i = 0; i < m_; ++i) rho_[i] = Scalar(0);
+      rho_[r] = Scalar(1);
+      Btran(rho_);
+      const Scalar check = ColumnDot(q, rho_);
+      if (Traits::Abs(check - alpha_[r]) > options_.pivot_agreement_tolerance * (Scalar(1) + Traits::Abs(alpha_[r])) &&
+          !verified) {
+        refresh();
+        continue;
+      }
+    }
+
+    const Scalar step = sigma * theta;
+    if (step != Scalar(0)) {
+      x_[q] += step;
+      for (Index i = 0; i < m_; ++i)
+        if (alpha_[i] != Scalar(0)) x_[basic_[i]] -= step * alpha_[i];
+    }
+    if (flip) {
+      const bool was_lower = status_[q] == VariableStatus::kAtLower;
+      status_[q] = was_lower ? VariableStatus::kAtUpper : VariableStatus::kAtLower;
+      x_[q] = was_lower ? upper_[q] : lower_[q];
+      ++s.bound_flips;
+    } else {
+      const Index leaving = basic_[r];
+      x_[leaving] = leave_to_upper ? upper_[leaving] : lower_[leaving];
+      status_[leaving] = (leave_to_upper && !IsFixed(leaving)) ? VariableStatus::kAtUpper : VariableStatus::kAtLower;
+      position_[leaving] = -1;
+      basic_[r] = q;
+      position_[q] = r;
+      status_[q] = VariableStatus::kBasic;
+      for (Index i = 0; i < m_; ++i) eta_alpha_(i, eta_count_) = alpha_[i];
+      eta_row_[eta_count_] = r;
+      ++eta_count_;
+      ++s.pivots;
+    }
+    if (theta <= options_.degenerate_step_tolerance * (Scalar(1) + Traits::Abs(x_[q]))) {
+      ++s.degenerate_pivots;
+      ++consecutive_degenerate;
+    } else {
+      consecutive_degenerate = 0;
+    }
+    if (bland) ++s.bland_pivots;
+    if (phase1) ++s.phase1_iterations;
+    ++s.iterations;
+    ++since_check;
+    verified = false;
+  }
+
+  // Results (outside the pivot loop; sized once, so a reused Summary allocates nothing).
+  s.status = status;
+  s.message = message;
+  s.x.resize(n_);
+  for (Index j = 0; j < n_; ++j) s.x[j] = x_[j];
+  s.objective = Scalar(0);
+  for (Index j = 0; j < n_; ++j) s.objective += problem_.c[j] * x_[j];
+  s.y.resize(m_);
+  for (Index i = 0; i < m_; ++i) s.y[i] = row_scale_[i] * y_[i];  // duals of the unscaled rows
+  s.reduced_costs.resize(n_);
+  for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = problem_.c[j] - a_.col(j).dot(y_);
+  s.farkas.resize(m_);
+  s.farkas.setZero();
+  s.ray.resize(n_);
+  s.ray.setZero();
+  if (status == LpStatus::kInfeasible) {
+    Scalar norm(0);
+    for (Index i = 0; i < m_; ++i) norm = std::max(norm, Traits::Abs(s.y[i]));
+    if (norm > Scalar(0))
+      for (Index i = 0; i < m_; ++i) s.farkas[i] = s.y[i] / norm;
+  } else if (status == LpStatus::kUnbounded) {
+    if (ray_entering < n_) s.ray[ray_entering] = ray_sign;
+    for (Index i = 0; i < m_; ++i)
+      if (basic_[i] < n_) s.ray[basic_[i]] = -ray_sign * alpha_[i];
+    Scalar norm(0);
+    for (Index j = 0; j < n_; ++j) norm = std::max(norm, Traits::Abs(s.ray[j]));
+    if (norm > Scalar(0))
+      for (Index j = 0; j < n_; ++j) s.ray[j] /= norm;
+  }
+  ExportBasis(&s.basis);
+  s.refactorizations = refactorizations_;
+  s.basis_repairs = repairs_;
+  s.max_residual = max_residual_;
+  s.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return status;
+}
+
+template <class Scalar>
+std::string Simplex<Scalar>::Summary::BriefReport() const {
+  std::ostringstream out;
+  out << "simplex: " << ToString(status) << " (" << message << "), objective " << Traits::ToDouble(objective)
+      << ", " << iterations << " iterations (" << phase1_iterations << " in phase 1), " << time_ms << " ms";
+  return out.str();
+}
+
+template <class Scalar>
+std::string Simplex<Scalar>::Summary::FullReport() const {
+  std::ostringstream out;
+  out << BriefReport() << "\n"
+      << "  start            " << (warm_start ? "warm" : "cold") << "\n"
+      << "  pivots           " << pivots << "\n"
+      << "  bound flips      " << bound_flips << "\n"
+      << "  degenerate       " << degenerate_pivots << "\n"
+      << "  Bland pivots     " << bland_pivots << "\n"
+      << "  refactorizations " << refactorizations << "\n"
+      << "  basis repairs    " << basis_repairs << "\n"
+      << "  max residual     " << max_residual << "\n";
+  return out.str();
+}
+
+}  // namespace polystance

@@ -1,0 +1,487 @@
+// Dense bounded-variable simplex (spec/lp.md). Every outcome is checked against evidence
+// recomputed from the data (polystance/lp/certificates.h), never against the solver's own claims.
+#include "polystance/lp/simplex.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "polystance/lp/certificates.h"
+#include "polystance/testing/lp_random.h"
+
+namespace polystance {
+namespace {
+
+using Lp = LpProblem<double>;
+using Solver = Simplex<double>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Lp MakeLp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& c, const Eigen::VectorXd& l,
+          const Eigen::VectorXd& u) {
+  Lp p;
+  p.A = a;
+  p.b = b;
+  p.c = c;
+  p.lower = l;
+  p.upper = u;
+  return p;
+}
+
+Solver::Summary SolveCold(const Lp& p, const Solver::Options& options = {}) {
+  Solver solver(options);
+  solver.Load(p);
+  Solver::Summary s;
+  solver.Solve(&s);
+  return s;
+}
+
+void ExpectOptimalEvidence(const Lp& p, const Solver::Summary& s, double tol = 1e-9) {
+  ASSERT_EQ(s.status, LpStatus::kOptimal) << s.FullReport();
+  const LpOptimalityCheck check = CheckOptimality(p, s.x, s.y);
+  EXPECT_TRUE(check.ok(tol)) << "residual " << check.primal_residual << " bounds " << check.bound_violation
+                             << " dual " << check.dual_infeasibility << " gap " << check.duality_gap;
+}
+
+// Beale (1955): cycles under Dantzig's rule with smallest-index ties from the slack basis.
+Lp Beale() {
+  Eigen::MatrixXd a(3, 7);
+  a << 1, 0, 0, 0.25, -8, -1, 9,  //
+      0, 1, 0, 0.5, -12, -0.5, 3,  //
+      0, 0, 1, 0, 0, 1, 0;
+  Eigen::VectorXd c(7);
+  c << 0, 0, 0, -0.75, 20, -0.5, 6;
+  return MakeLp(a, Eigen::Vector3d(0, 0, 1), c, Eigen::VectorXd::Zero(7), Eigen::VectorXd::Constant(7, kInf));
+}
+
+LpBasis SlackBasis(int n, int m, const std::vector<int>& basic) {
+  LpBasis basis;
+  basis.structural.assign(n, VariableStatus::kAtLower);
+  basis.artificial.assign(m, VariableStatus::kAtLower);
+  for (int j : basic) basis.structural[j] = VariableStatus::kBasic;
+  return basis;
+}
+
+TEST(LpProblem, LP_001_ContractViolationsNameTheMember) {
+  Lp p = MakeLp(Eigen::MatrixXd::Ones(2, 3), Eigen::Vector2d(1, 1), Eigen::Vector3d(1, 1, 1), Eigen::Vector3d::Zero(),
+                Eigen::Vector3d::Constant(kInf));
+  EXPECT_NO_THROW(p.CheckContract());
+  auto expect_throw = [](Lp bad, const std::string& name) {
+    Solver solver;
+    try {
+      solver.Load(bad);
+      ADD_FAILURE() << "no exception for " << name;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(name + ":", 0), 0u) << e.what();
+    }
+  };
+  Lp bad = p;
+  bad.b = Eigen::Vector3d::Zero();
+  expect_throw(bad, "b");
+  bad = p;
+  bad.A(1, 2) = std::nan("");
+  expect_throw(bad, "A");
+  bad = p;
+  bad.c[0] = kInf;
+  expect_throw(bad, "c");
+  bad = p;
+  bad.lower[1] = kInf;
+  expect_throw(bad, "lower");
+  bad = p;
+  bad.upper[1] = -kInf;
+  expect_throw(bad, "upper");
+  bad = p;
+  bad.lower[2] = 2.0;
+  bad.upper[2] = 1.0;
+  expect_throw(bad, "lower");
+  bad = p;
+  bad.upper.resize(2);
+  expect_throw(bad, "upper");
+}
+
+TEST(Simplex, LP_002_StatusNamesAndNotRun) {
+  EXPECT_STREQ(ToString(LpStatus::kOptimal), "optimal");
+  EXPECT_STREQ(ToString(LpStatus::kInfeasible), "infeasible");
+  EXPECT_STREQ(ToString(LpStatus::kUnbounded), "unbounded");
+  EXPECT_STREQ(ToString(LpStatus::kIterationLimit), "iteration_limit");
+  EXPECT_STREQ(ToString(LpStatus::kNumericalFailure), "numerical_failure");
+  EXPECT_STREQ(ToString(LpStatus::kInvalidOptions), "invalid_options");
+  EXPECT_STREQ(ToString(LpStatus::kNotRun), "not_run");
+  Solver::Summary fresh;
+  EXPECT_EQ(fresh.status, LpStatus::kNotRun);
+  EXPECT_EQ(fresh.message, "Simplex::Solve was not called.");
+  Solver solver;
+  EXPECT_THROW(solver.Solve(&fresh), std::invalid_argument);  // no problem loaded
+}
+
+TEST(Simplex, LP_002_LP_007_SmallKnownLp) {
+  // max 3x + 2y s.t. x + y + s1 = 4, x + 3y + s2 = 6, x ≤ 3: optimum x = 3, y = 1, value 11.
+  Eigen::MatrixXd a(2, 4);
+  a << 1, 1, 1, 0, 1, 3, 0, 1;
+  Eigen::Vector4d c(-3, -2, 0, 0);
+  Eigen::Vector4d u(3, kInf, kInf, kInf);
+  const Lp p = MakeLp(a, Eigen::Vector2d(4, 6), c, Eigen::Vector4d::Zero(), u);
+  const auto s = SolveCold(p);
+  ExpectOptimalEvidence(p, s);
+  EXPECT_NEAR(s.objective, -11.0, 1e-12);
+  EXPECT_NEAR(s.x[0], 3.0, 1e-12);
+  EXPECT_NEAR(s.x[1], 1.0, 1e-12);
+  EXPECT_FALSE(s.warm_start);
+  EXPECT_GT(s.pivots + s.bound_flips, 0);
+  // Duals: y = (−2, 0) (row 1 binding); d_x = −3 + 2 = −1 ≤ 0 at its upper bound.
+  EXPECT_NEAR(s.y[0], -2.0, 1e-12);
+  EXPECT_NEAR(s.y[1], 0.0, 1e-12);
+  EXPECT_NEAR(s.reduced_costs[0], -1.0, 1e-12);
+}
+
+TEST(Simplex, LP_002_LP_007_FreeAndNegativeBoundedVariables) {
+  // min x0 + 2 x1 s.t. x0 − x1 = −3, x0 free, x1 ∈ [−1, 5]: x1 = −1, x0 = −4, value −6.
+  Eigen::MatrixXd a(1, 2);
+  a << 1, -1;
+  const Lp p = MakeLp(a, Eigen::VectorXd::Constant(1, -3), Eigen::Vector2d(1, 2), Eigen::Vector2d(-kInf, -1),
+                      Eigen::Vector2d(kInf, 5));
+  const auto s = SolveCold(p);
+  ExpectOptimalEvidence(p, s);
+  EXPECT_NEAR(s.objective, -6.0, 1e-12);
+  EXPECT_NEAR(s.x[0], -4.0, 1e-12);
+}
+
+TEST(Simplex, LP_002_NoRowsAndFixedVariables) {
+  Lp p = MakeLp(Eigen::MatrixXd(0, 3), Eigen::VectorXd(0), Eigen::Vector3d(1, -1, 4), Eigen::Vector3d(0, 0, 2),
+                Eigen::Vector3d(1, 1, 2));
+  const auto s = SolveCold(p);
+  ExpectOptimalEvidence(p, s);
+  EXPECT_NEAR(s.objective, -1.0 + 8.0, 1e-12);
+}
+
+TEST(Simplex, LP_005_BealeCyclesWithoutAntiCyclingAndSolvesWithIt) {
+  const Lp p = Beale();
+  Solver::Options naive;
+  naive.anti_cycling = false;
+  naive.harris_ratio_test = false;
+  naive.max_iterations = 500;
+  Solver solver(naive);
+  solver.Load(p);
+  solver.SetBasis(SlackBasis(7, 3, {0, 1, 2}));
+  Solver::Summary s;
+  EXPECT_EQ(solver.Solve(&s), LpStatus::kIterationLimit) << s.FullReport();
+  EXPECT_EQ(s.degenerate_pivots, s.pivots);  // every pivot of the cycle is degenerate
+
+  for (bool harris : {false, true}) {
+    Solver::Options guarded;
+    guarded.harris_ratio_test = harris;
+    Solver fixed(guarded);
+    fixed.Load(p);
+    fixed.SetBasis(SlackBasis(7, 3, {0, 1, 2}));
+    ASSERT_EQ(fixed.Solve(&s), LpStatus::kOptimal) << s.FullReport();
+    ExpectOptimalEvidence(p, s);
+    EXPECT_NEAR(s.objective, -1.25, 1e-12);
+    if (!harris) EXPECT_GT(s.bland_pivots, 0) << "the textbook rule needs the fallback here";
+  }
+  Solver::Options bland;
+  bland.pricing = Solver::Pricing::kBland;
+  const auto cold = SolveCold(p, bland);
+  ExpectOptimalEvidence(p, cold);
+  EXPECT_NEAR(cold.objective, -1.25, 1e-12);
+}
+
+TEST(Simplex, LP_005_HighlyDegenerateAssignmentLp) {
+  // 5×5 assignment polytope (every vertex massively degenerate): min Σ c_ij x_ij.
+  const int k = 5;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> cost(0, 3);  // many ties
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * k, k * k);
+  Eigen::VectorXd c(k * k);
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) {
+      a(i, i * k + j) = 1;
+      a(k + j, i * k + j) = 1;
+      c[i * k + j] = cost(rng);
+    }
+  const Lp p = MakeLp(a, Eigen::VectorXd::Ones(2 * k), c, Eigen::VectorXd::Zero(k * k),
+                      Eigen::VectorXd::Constant(k * k, kInf));
+  const auto s = SolveCold(p);
+  ExpectOptimalEvidence(p, s);  // rank(A) = 2k − 1: one artificial stays basic at 0
+  // Brute force over the 120 permutations.
+  std::vector<int> perm = {0, 1, 2, 3, 4};
+  double best = kInf;
+  do {
+    double v = 0;
+    for (int i = 0; i < k; ++i) v += c[i * k + perm[i]];
+    best = std::min(best, v);
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  EXPECT_NEAR(s.objective, best, 1e-9);
+}
+
+TEST(Simplex, LP_008_InfeasibleWithCheckedFarkasCertificate) {
+  // x0 + x1 = −1, x ≥ 0.
+  Eigen::MatrixXd a(1, 2);
+  a << 1, 1;
+  const Lp p = MakeLp(a, Eigen::VectorXd::Constant(1, -1), Eigen::Vector2d(1, 1), Eigen::Vector2d::Zero(),
+                      Eigen::Vector2d::Constant(kInf));
+  const auto s = SolveCold(p);
+  ASSERT_EQ(s.status, LpStatus::kInfeasible) << s.FullReport();
+  const auto check = CheckFarkasCertificate(p, s.farkas);
+  EXPECT_TRUE(check.valid(1e-9)) << check.gap;
+  EXPECT_NEAR(check.gap, 1.0, 1e-12);
+  // A wrong certificate fails the check: y = +1 gives yᵀb = −1 < h = +∞.
+  EXPECT_FALSE(CheckFarkasCertificate(p, Eigen::VectorXd(Eigen::VectorXd::Constant(1, 1.0))).valid(1e-9));
+}
+
+TEST(Simplex, LP_008_InfeasibleBoxesAndRandom) {
+  // Two rows that contradict only through the bounds: x0 + x1 = 3, x0 − x1 = 0, x ∈ [0, 1].
+  Eigen::MatrixXd a(2, 2);
+  a << 1, 1, 1, -1;
+  const Lp p = MakeLp(a, Eigen::Vector2d(3, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones());
+  const auto s = SolveCold(p);
+  ASSERT_EQ(s.status, LpStatus::kInfeasible);
+  EXPECT_TRUE(CheckFarkasCertificate(p, s.farkas).valid(1e-9));
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Lp q = testing::RandomBoundedLp(rng, 1 + trial % 4, 5 + trial % 5, /*feasible=*/false);
+    const auto r = SolveCold(q);
+    ASSERT_EQ(r.status, LpStatus::kInfeasible) << "trial " << trial;
+    EXPECT_TRUE(CheckFarkasCertificate(q, r.farkas).valid(1e-9)) << "trial " << trial;
+  }
+}
+
+TEST(Simplex, LP_009_UnboundedWithCheckedRay) {
+  // min −x0 s.t. x0 − x1 = 0, x ≥ 0: the ray (1, 1).
+  Eigen::MatrixXd a2(1, 2);
+  a2 << 1, -1;
+  const Lp p = MakeLp(a2, Eigen::VectorXd::Zero(1), Eigen::Vector2d(-1, 0), Eigen::Vector2d::Zero(),
+                      Eigen::Vector2d::Constant(kInf));
+  const auto s = SolveCold(p);
+  ASSERT_EQ(s.status, LpStatus::kUnbounded) << s.FullReport();
+  const auto check = CheckUnboundedRay(p, s.ray);
+  EXPECT_TRUE(check.valid(1e-9)) << check.residual << " " << check.cone_violation << " " << check.slope;
+  EXPECT_NEAR(s.ray[0], 1.0, 1e-12);
+  EXPECT_NEAR(s.ray[1], 1.0, 1e-12);
+  // The reported point is feasible, so the ray proves unboundedness.
+  EXPECT_LE(CheckOptimality(p, s.x, Eigen::VectorXd(Eigen::VectorXd::Zero(1))).primal_residual, 1e-12);
+  // A free variable going to −∞ while x1 ≥ −1 grows: the ray (−1, 1, 0).
+  Eigen::MatrixXd a3(1, 3);
+  a3 << 1, 1, -1;
+  const Lp q = MakeLp(a3, Eigen::VectorXd::Constant(1, 2), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-kInf, -1, 0),
+                      Eigen::Vector3d(kInf, kInf, kInf));
+  const auto r = SolveCold(q);
+  ASSERT_EQ(r.status, LpStatus::kUnbounded);
+  EXPECT_TRUE(CheckUnboundedRay(q, r.ray).valid(1e-9));
+  EXPECT_FALSE(CheckUnboundedRay(q, Eigen::VectorXd(-r.ray)).valid(1e-9));
+}
+
+TEST(Simplex, LP_010_InvalidOptionsNeverRun) {
+  Solver::Options options;
+  std::string why;
+  EXPECT_TRUE(options.Validate(&why));
+  EXPECT_TRUE(why.empty());
+  auto expect_invalid = [](Solver::Options o, const std::string& field) {
+    std::string reason;
+    EXPECT_FALSE(o.Validate(&reason));
+    EXPECT_EQ(reason.rfind(field + ":", 0), 0u) << reason;
+    Solver solver(o);
+    solver.Load(Beale());
+    Solver::Summary s;
+    EXPECT_EQ(solver.Solve(&s), LpStatus::kInvalidOptions);
+    EXPECT_EQ(s.iterations, 0);
+    EXPECT_EQ(s.message, reason);
+  };
+  options.primal_feasibility_tolerance = -1e-9;
+  expect_invalid(options, "primal_feasibility_tolerance");
+  options = {};
+  options.optimality_tolerance = std::nan("");
+  expect_invalid(options, "optimality_tolerance");
+  options = {};
+  options.pivot_tolerance = 1.0;
+  expect_invalid(options, "pivot_tolerance");
+  options = {};
+  options.refactor_interval = 0;
+  expect_invalid(options, "refactor_interval");
+  options = {};
+  options.residual_check_interval = 0;
+  expect_invalid(options, "residual_check_interval");
+  options = {};
+  options.degenerate_pivots_before_bland = 0;
+  expect_invalid(options, "degenerate_pivots_before_bland");
+  options = {};
+  options.max_iterations = -1;
+  expect_invalid(options, "max_iterations");
+}
+
+TEST(Simplex, LP_004_WarmStartFromOptimalBasis) {
+  std::mt19937 rng(3);
+  int cold_pivots = 0, warm_pivots = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Lp p = testing::RandomBoundedLp(rng, 12, 30);
+    Solver warm;
+    warm.Load(p);
+    Solver::Summary first;
+    ASSERT_EQ(warm.Solve(&first), LpStatus::kOptimal);
+    // A nearby objective: the old optimal basis is primal feasible and close to optimal.
+    std::normal_distribution<double> noise(0.0, 0.3);
+    Lp q = p;
+    for (int j = 0; j < q.c.size(); ++j) q.c[j] += noise(rng);
+    warm.SetObjective(q.c);
+    Solver::Summary s;
+    ASSERT_EQ(warm.Solve(&s), LpStatus::kOptimal);
+    EXPECT_TRUE(s.warm_start);
+    EXPECT_EQ(s.phase1_iterations, 0) << "the feasible set did not change";
+    ExpectOptimalEvidence(q, s);
+    const auto cold = SolveCold(q);
+    ExpectOptimalEvidence(q, cold);
+    EXPECT_NEAR(s.objective, cold.objective, 1e-9 * (1 + std::abs(cold.objective)));
+    cold_pivots += cold.iterations;
+    warm_pivots += s.iterations;
+  }
+  EXPECT_LT(warm_pivots * 2, cold_pivots) << "warm " << warm_pivots << " cold " << cold_pivots;
+  // Re-solving the same objective from its optimal basis takes no iteration.
+  const Lp p = testing::RandomBoundedLp(rng, 8, 20);
+  Solver solver;
+  solver.Load(p);
+  Solver::Summary s;
+  ASSERT_EQ(solver.Solve(&s), LpStatus::kOptimal);
+  const double objective = s.objective;
+  ASSERT_EQ(solver.Solve(&s), LpStatus::kOptimal);
+  EXPECT_EQ(s.iterations, 0);
+  EXPECT_DOUBLE_EQ(s.objective, objective);
+}
+
+TEST(Simplex, LP_006_ExportedBasisRestartsAnotherSolver) {
+  std::mt19937 rng(5);
+  const Lp p = testing::RandomBoundedLp(rng, 6, 14);
+  const auto first = SolveCold(p);
+  ASSERT_EQ(first.status, LpStatus::kOptimal);
+  int basic = 0;
+  for (auto st : first.basis.structural) basic += st == VariableStatus::kBasic;
+  for (auto st : first.basis.artificial) basic += st == VariableStatus::kBasic;
+  EXPECT_EQ(basic, 6);
+  Solver other;
+  other.Load(p);
+  other.SetBasis(first.basis);
+  Solver::Summary s;
+  ASSERT_EQ(other.Solve(&s), LpStatus::kOptimal);
+  EXPECT_EQ(s.iterations, 0);
+  EXPECT_NEAR(s.objective, first.objective, 1e-12);
+  // Malformed bases are contract violations.
+  LpBasis bad = first.basis;
+  bad.structural.pop_back();
+  EXPECT_THROW(other.SetBasis(bad), std::invalid_argument);
+  bad = first.basis;
+  for (auto& st : bad.structural)
+    if (st == VariableStatus::kBasic) {
+      st = VariableStatus::kAtLower;
+      break;
+    }
+  EXPECT_THROW(other.SetBasis(bad), std::invalid_argument);
+}
+
+TEST(Simplex, LP_011_DependentBasisIsRepaired) {
+  // Columns 0 and 1 are parallel: the basis {0, 1} is singular.
+  Eigen::MatrixXd a(2, 3);
+  a << 1, 2, 0, 1, 2, 1;
+  const Lp p = MakeLp(a, Eigen::Vector2d(2, 3), Eigen::Vector3d(1, 1, 1), Eigen::Vector3d::Zero(),
+                      Eigen::Vector3d::Constant(10));
+  Solver solver;
+  solver.Load(p);
+  solver.SetBasis(SlackBasis(3, 2, {0, 1}));
+  Solver::Summary s;
+  ASSERT_EQ(solver.Solve(&s), LpStatus::kOptimal) << s.FullReport();
+  EXPECT_GE(s.basis_repairs, 1);
+  ExpectOptimalEvidence(p, s);
+  EXPECT_NEAR(s.objective, SolveCold(p).objective, 1e-12);
+}
+
+TEST(Simplex, LP_003_RefactorizationScheduleKeepsResidualsSmall) {
+  std::mt19937 rng(17);
+  for (int interval : {1, 3, 64}) {
+    Solver::Options options;
+    options.refactor_interval = interval;
+    options.residual_check_interval = 1;
+    const Lp p = testing::RandomBoundedLp(rng, 20, 45);
+    const auto s = SolveCold(p, options);
+    ExpectOptimalEvidence(p, s);
+    EXPECT_LE(s.max_residual, 1e-12) << "interval " << interval;
+    if (interval < s.pivots) EXPECT_GE(s.refactorizations, s.pivots / interval) << "interval " << interval;
+  }
+}
+
+TEST(Simplex, LP_003_IllConditionedRowsStayAccurate) {
+  // Rows scaled over 12 orders of magnitude: the evidence check is relative, per row.
+  std::mt19937 rng(23);
+  Lp p = testing::RandomBoundedLp(rng, 4, 10);
+  for (int i = 0; i < p.rows(); ++i) {
+    const double scale = std::pow(10.0, -6 + (12.0 * i) / (p.rows() - 1));
+    p.A.row(i) *= scale;
+    p.b[i] *= scale;
+  }
+  const auto s = SolveCold(p);
+  ASSERT_EQ(s.status, LpStatus::kOptimal) << s.FullReport();
+  const auto brute = testing::BruteForceLp(p, 1e-7);
+  ASSERT_TRUE(brute.objective.has_value());
+  EXPECT_NEAR(s.objective, *brute.objective, 1e-7 * (1 + std::abs(*brute.objective)));
+}
+
+TEST(Simplex, LP_013_BoundChangeRestartsFromPreviousBasis) {
+  std::mt19937 rng(29);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Lp p = testing::RandomBoundedLp(rng, 5, 12);
+    Solver solver;
+    solver.Load(p);
+    Solver::Summary s;
+    ASSERT_EQ(solver.Solve(&s), LpStatus::kOptimal);
+    // Fix a basic variable somewhere inside its range: the old basis turns infeasible.
+    Lp q = p;
+    int j = 0;
+    while (s.basis.structural[j] != VariableStatus::kBasic) ++j;
+    const double value = 0.5 * (p.lower[j] + p.upper[j]);
+    q.lower[j] = q.upper[j] = value;
+    solver.SetVariableBounds(j, value, value);
+    Solver::Summary w;
+    solver.Solve(&w);
+    EXPECT_TRUE(w.warm_start);
+    const auto brute = testing::BruteForceLp(q);
+    if (brute.objective) {
+      ASSERT_EQ(w.status, LpStatus::kOptimal) << "trial " << trial;
+      ExpectOptimalEvidence(q, w);
+      EXPECT_NEAR(w.objective, *brute.objective, 1e-9 * (1 + std::abs(*brute.objective)));
+    } else {
+      ASSERT_EQ(w.status, LpStatus::kInfeasible) << "trial " << trial;
+      EXPECT_TRUE(CheckFarkasCertificate(q, w.farkas).valid(1e-9));
+    }
+  }
+  Solver solver;
+  solver.Load(Beale());
+  EXPECT_THROW(solver.SetVariableBounds(7, 0, 1), std::invalid_argument);
+  EXPECT_THROW(solver.SetVariableBounds(0, 2, 1), std::invalid_argument);
+}
+
+TEST(Simplex, LP_014_RandomLpsAgreeWithVertexEnumeration) {
+  std::mt19937 rng(2026);
+  int infeasible = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int m = trial % 4;
+    const int n = m + 1 + (trial / 4) % 5;
+    const bool feasible = trial % 7 != 0;
+    const Lp p = testing::RandomBoundedLp(rng, m, n, feasible);
+    for (auto pricing : {Solver::Pricing::kDantzig, Solver::Pricing::kBland}) {
+      Solver::Options options;
+      options.pricing = pricing;
+      const auto s = SolveCold(p, options);
+      const auto brute = testing::BruteForceLp(p);
+      if (brute.objective) {
+        ASSERT_EQ(s.status, LpStatus::kOptimal) << "trial " << trial << "\n" << s.FullReport();
+        ExpectOptimalEvidence(p, s);
+        EXPECT_NEAR(s.objective, *brute.objective, 1e-9 * (1 + std::abs(*brute.objective))) << "trial " << trial;
+      } else {
+        ASSERT_EQ(s.status, LpStatus::kInfeasible) << "trial " << trial;
+        EXPECT_TRUE(CheckFarkasCertificate(p, s.farkas).valid(1e-9)) << "trial " << trial;
+        ++infeasible;
+      }
+    }
+  }
+  EXPECT_GT(infeasible, 20);
+}
+
+}  // namespace
+}  // namespace polystance
