@@ -1,3 +1,3 @@
 polystance_add_test(qp_test
-  SOURCES qps_reader_test.cc ipm_solver_test.cc ipm_testset_test.cc infeasibility_test.cc
+  SOURCES qps_reader_test.cc ipm_solver_test.cc ipm_testset_test.cc infeasibility_test.cc backends_test.cc
   DEPS polystance::qp)
