@@ -23,18 +23,47 @@ double DotRow(const std::vector<double>& a, const std::vector<double>& b) {
   return s;
 }
 
-// Scale to unit ∞-norm and round, so that sets of directions can be compared.
-std::vector<double> Canonical(std::vector<double> v) {
+// Scaled to unit ∞-norm: directions are compared up to a positive factor.
+std::vector<double> Unit(std::vector<double> v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::abs(x));
-  for (double& x : v) x = std::round(x / m * 1e8) / 1e8 + 0.0;
+  for (double& x : v) x /= m;
   return v;
 }
 
-std::set<std::vector<double>> CanonicalSet(const Rows& rows) {
-  std::set<std::vector<double>> s;
-  for (const auto& r : rows) s.insert(Canonical(r));
-  return s;
+bool SameDirection(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> ua = Unit(a), ub = Unit(b);
+  for (std::size_t k = 0; k < ua.size(); ++k) {
+    if (std::abs(ua[k] - ub[k]) > 1e-9) return false;
+  }
+  return true;
+}
+
+// The distinct directions of `rows` (within 1e−9).
+Rows Distinct(const Rows& rows) {
+  Rows out;
+  for (const auto& r : rows) {
+    bool seen = false;
+    for (const auto& o : out) seen |= SameDirection(r, o);
+    if (!seen) out.push_back(r);
+  }
+  return out;
+}
+
+// `got` and `want` are the same set of directions, one to one.
+::testing::AssertionResult SameDirections(const Rows& got, const Rows& want) {
+  if (got.size() != want.size()) {
+    return ::testing::AssertionFailure() << got.size() << " directions, expected " << want.size();
+  }
+  std::vector<char> used(want.size(), 0);
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    bool found = false;
+    for (std::size_t j = 0; j < want.size() && !found; ++j) {
+      if (!used[j] && SameDirection(got[i], want[j])) used[j] = 1, found = true;
+    }
+    if (!found) return ::testing::AssertionFailure() << "direction " << i << " has no match";
+  }
+  return ::testing::AssertionSuccess();
 }
 
 int Rank(const Rows& rows, int dim) {
@@ -74,8 +103,7 @@ TEST(DoubleDescription, GEO_018_SquarePyramidCone) {
   auto h = ComputeConeFaces(v);
   ExpectFaceFormOf(v.rays, h);
   EXPECT_TRUE(h.equalities.empty());
-  EXPECT_EQ(CanonicalSet(h.inequalities),
-            CanonicalSet({{1, 0, -1}, {-1, 0, -1}, {0, 1, -1}, {0, -1, -1}}));
+  EXPECT_TRUE(SameDirections(h.inequalities, {{1, 0, -1}, {-1, 0, -1}, {0, 1, -1}, {0, -1, -1}}));
   // Redundant generators (interior, on a facet, duplicated, scaled, zero) change nothing.
   v.rays.push_back({0, 0, 1});
   v.rays.push_back({1, 0, 1});
@@ -83,7 +111,7 @@ TEST(DoubleDescription, GEO_018_SquarePyramidCone) {
   v.rays.push_back({0, 0, 0});
   auto h2 = ComputeConeFaces(v);
   ExpectFaceFormOf(v.rays, h2);
-  EXPECT_EQ(CanonicalSet(h2.inequalities), CanonicalSet(h.inequalities));
+  EXPECT_TRUE(SameDirections(h2.inequalities, h.inequalities));
   EXPECT_EQ(h2.inequalities.size(), 4u);
 }
 
@@ -94,8 +122,8 @@ TEST(DoubleDescription, GEO_018_LowerDimensionalConesGetEqualities) {
   auto h = ComputeConeFaces(quadrant);
   ExpectFaceFormOf(quadrant.rays, h);
   ASSERT_EQ(h.equalities.size(), 1u);
-  EXPECT_EQ(CanonicalSet(h.equalities), CanonicalSet({{0, 0, 1}}));
-  EXPECT_EQ(CanonicalSet(h.inequalities), CanonicalSet({{-1, 0, 0}, {0, -1, 0}}));
+  EXPECT_TRUE(SameDirections(h.equalities, {{0, 0, 1}}));
+  EXPECT_TRUE(SameDirections(h.inequalities, {{-1, 0, 0}, {0, -1, 0}}));
   // A ray alone: a half-line, 2 equalities and 1 inequality.
   ConeGenerators<double> ray;
   ray.dim = 3;
@@ -111,7 +139,7 @@ TEST(DoubleDescription, GEO_018_LowerDimensionalConesGetEqualities) {
   auto hh = ComputeConeFaces(half);
   ASSERT_EQ(hh.summary.status, DdStatus::kOk);
   EXPECT_TRUE(hh.equalities.empty());
-  EXPECT_EQ(CanonicalSet(hh.inequalities), CanonicalSet({{0, 0, -1}}));
+  EXPECT_TRUE(SameDirections(hh.inequalities, {{0, 0, -1}}));
   // The zero cone: x = 0.
   ConeGenerators<double> zero;
   zero.dim = 2;
@@ -127,7 +155,7 @@ TEST(DoubleDescription, GEO_019_GeneratorsFromFaces) {
   auto v = ComputeConeGenerators(pyramid);
   ASSERT_EQ(v.summary.status, DdStatus::kOk);
   EXPECT_TRUE(v.lines.empty());
-  EXPECT_EQ(CanonicalSet(v.rays), CanonicalSet({{1, 1, 1}, {1, -1, 1}, {-1, 1, 1}, {-1, -1, 1}}));
+  EXPECT_TRUE(SameDirections(v.rays, {{1, 1, 1}, {1, -1, 1}, {-1, 1, 1}, {-1, -1, 1}}));
   // A halfspace: 2 lines and 1 ray; no constraint: R³.
   ConeFaces<double> half;
   half.dim = 3;
@@ -135,7 +163,7 @@ TEST(DoubleDescription, GEO_019_GeneratorsFromFaces) {
   auto vh = ComputeConeGenerators(half);
   EXPECT_EQ(vh.lines.size(), 2u);
   ASSERT_EQ(vh.rays.size(), 1u);
-  EXPECT_EQ(Canonical(vh.rays[0]), (std::vector<double>{0, 0, -1}));
+  EXPECT_TRUE(SameDirection(vh.rays[0], {0, 0, -1}));
   ConeFaces<double> all;
   all.dim = 3;
   EXPECT_EQ(ComputeConeGenerators(all).lines.size(), 3u);
@@ -144,7 +172,7 @@ TEST(DoubleDescription, GEO_019_GeneratorsFromFaces) {
   pyramid.equalities = {{1, -1, 0}};
   auto ve = ComputeConeGenerators(pyramid);
   EXPECT_TRUE(ve.lines.empty());
-  EXPECT_EQ(CanonicalSet(ve.rays), CanonicalSet({{1, 1, 1}, {-1, -1, 1}}));
+  EXPECT_TRUE(SameDirections(ve.rays, {{1, 1, 1}, {-1, -1, 1}}));
 }
 
 TEST(DoubleDescription, GEO_018_GEO_020_WrenchConeMatchesBruteForce) {
@@ -157,7 +185,7 @@ TEST(DoubleDescription, GEO_018_GEO_020_WrenchConeMatchesBruteForce) {
   v.rays = gens;
   auto h = ComputeConeFaces(v);
   ExpectFaceFormOf(gens, h);
-  std::set<std::vector<double>> brute;
+  Rows brute;
   const int n = static_cast<int>(gens.size());
   for (int mask = 0; mask < (1 << n); ++mask) {
     if (__builtin_popcount(mask) != 5) continue;
@@ -179,19 +207,19 @@ TEST(DoubleDescription, GEO_018_GEO_020_WrenchConeMatchesBruteForce) {
       if (s > 1e-9) ++pos_count;
       if (s < -1e-9) ++neg_count;
     }
-    if (pos_count == 0) brute.insert(Canonical(std::vector<double>(nvec.data(), nvec.data() + 6)));
+    if (pos_count == 0) brute.push_back(std::vector<double>(nvec.data(), nvec.data() + 6));
     if (neg_count == 0) {
       Eigen::VectorXd neg = -nvec;
-      brute.insert(Canonical(std::vector<double>(neg.data(), neg.data() + 6)));
+      brute.push_back(std::vector<double>(neg.data(), neg.data() + 6));
     }
   }
-  EXPECT_EQ(CanonicalSet(h.inequalities), brute);
+  EXPECT_TRUE(SameDirections(h.inequalities, Distinct(brute)));
   EXPECT_GT(h.summary.adjacent_pairs, 0);
   // H → V recovers the extreme generators: all 12 here.
   auto back = ComputeConeGenerators(h);
   ASSERT_EQ(back.summary.status, DdStatus::kOk);
   EXPECT_TRUE(back.lines.empty());
-  EXPECT_EQ(CanonicalSet(back.rays), CanonicalSet(gens));
+  EXPECT_TRUE(SameDirections(back.rays, gens));
 }
 
 TEST(DoubleDescription, GEO_018_FourContactWrenchCone) {
@@ -205,7 +233,7 @@ TEST(DoubleDescription, GEO_018_FourContactWrenchCone) {
   ExpectFaceFormOf(gens, h);
   EXPECT_GT(h.inequalities.size(), 6u);
   auto back = ComputeConeGenerators(h);
-  EXPECT_EQ(CanonicalSet(back.rays), CanonicalSet(gens));
+  EXPECT_TRUE(SameDirections(back.rays, gens));
 }
 
 TEST(DoubleDescription, GEO_020_NearDegenerateGeneratorsWithinTolerance) {
