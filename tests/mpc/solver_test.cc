@@ -53,12 +53,17 @@ TEST(MpcQp, MPC_009_MPC_010_SparseAndCondensedAgreeOnEveryCandidate) {
   ForEachStaircase(c.options.horizon, 2, [&](const Timing& t) {
     const MpcResult sparse = solver.SolveTiming(c.x0, c.n0, c.target, t, QpFormulation::kSparse);
     const MpcResult dense = solver.SolveTiming(c.x0, c.n0, c.target, t, QpFormulation::kCondensed);
+    const MpcResult active =
+        solver.SolveTiming(c.x0, c.n0, c.target, t, QpFormulation::kCondensed, QpBackend::kActiveSet);
     ASSERT_EQ(sparse.status, dense.status) << t.ToString() << ": " << sparse.message << " / " << dense.message;
+    ASSERT_EQ(sparse.status, active.status) << t.ToString() << ": " << sparse.message << " / " << active.message;
     if (sparse.status == MpcStatus::kOk) {
       ++feasible;
       EXPECT_NEAR(sparse.cost, dense.cost, 1e-7 * (1 + sparse.cost)) << t.ToString();
       ExpectChecked(c, sparse);
       ExpectChecked(c, dense);
+      ExpectChecked(c, active);
+      EXPECT_NEAR(sparse.cost, active.cost, 1e-7 * (1 + sparse.cost)) << t.ToString();
       for (int k = 0; k <= c.options.horizon; ++k) {
         EXPECT_LT((sparse.trajectory[k].c - dense.trajectory[k].c).norm(), 1e-5) << t.ToString() << " k " << k;
       }
@@ -95,6 +100,13 @@ TEST(MpcSearch, MPC_011_MPC_012_MPC_013_SearchesAgreeAndAreChecked) {
       const MpcResult fast = solver.Solve(c.x0, c.n0, c.target);
       ExpectChecked(c, fast);
       EXPECT_NEAR(fast.cost, exhaustive.cost, 1e-7 * (1 + exhaustive.cost)) << "seed " << seed << " K " << horizon;
+      solver.SetBackend(QpBackend::kActiveSet);
+      solver.SetFormulation(QpFormulation::kCondensed);
+      const MpcResult fast_active = solver.Solve(c.x0, c.n0, c.target);
+      ExpectChecked(c, fast_active);
+      EXPECT_NEAR(fast_active.cost, exhaustive.cost, 1e-7 * (1 + exhaustive.cost));
+      solver.SetBackend(QpBackend::kInteriorPoint);
+      solver.SetFormulation(QpFormulation::kSparse);
       solver.SetSearch(TimingSearch::kMintim);
       const MpcResult mintim = solver.Solve(c.x0, c.n0, c.target);
       if (mintim.status == MpcStatus::kOk) {

@@ -33,6 +33,14 @@ std::string ToString(MpcStatus status) {
   return "unknown";
 }
 
+std::string ToString(QpBackend backend) {
+  switch (backend) {
+    case QpBackend::kInteriorPoint: return "interior_point";
+    case QpBackend::kActiveSet: return "active_set";
+  }
+  return "unknown";
+}
+
 bool ParseTimingSearch(const std::string& text, TimingSearch* search) {
   for (TimingSearch s : {TimingSearch::kMintim, TimingSearch::kExhaustive, TimingSearch::kFast}) {
     if (text == ToString(s)) {

@@ -12,6 +12,7 @@
 #include <Eigen/SparseCore>
 
 #include "polystance/mpc/com_model.h"
+#include "polystance/qp/active_set_solver.h"
 #include "polystance/qp/ipm_solver.h"
 #include "polystance/qp/qp_problem.h"
 
@@ -42,12 +43,13 @@ struct StageTables {
 struct FormulationQp {
   QpProblem problem;
   QpIpmSolver solver;
+  QpActiveSetSolver active_set;
   bool set_up = false;
   int stage_base = 0;  // first stage row
   // value_index[row_offset + c]: position in A.valuePtr() of the c-th coefficient of a stage row.
   std::vector<int> value_index;
   std::vector<int> row_first;  // per stage row: offset into value_index
-  explicit FormulationQp(const QpIpmSolver::Options& o) : solver(o) {}
+  FormulationQp(const QpIpmSolver::Options& o, const QpActiveSetSolver::Options& a) : solver(o), active_set(a) {}
 };
 
 struct MpcWorkspace {
@@ -77,6 +79,12 @@ QpIpmSolver::Options IpmOptions(const MpcOptions& o) {
   QpIpmSolver::Options q;
   q.eps_abs = o.qp_tolerance;
   q.eps_rel = o.qp_tolerance;
+  return q;
+}
+
+QpActiveSetSolver::Options ActiveSetOptions(const MpcOptions& o) {
+  QpActiveSetSolver::Options q;
+  q.eps_abs = o.qp_tolerance;
   return q;
 }
 
@@ -184,7 +192,7 @@ void MapStageRows(FormulationQp* f, const std::vector<std::vector<int>>& columns
 /// 12k, x_{k+1} at 12k + 3; rows: 9K dynamics equalities, then per step k = 1..K m_P rows on c_k
 /// and m_G rows on c̈_k.
 std::unique_ptr<FormulationQp> BuildSparse(const MpcWorkspace& w, const MpcOptions& o) {
-  auto f = std::make_unique<FormulationQp>(IpmOptions(o));
+  auto f = std::make_unique<FormulationQp>(IpmOptions(o), ActiveSetOptions(o));
   const int K = w.horizon, n = 12 * K, mp = w.tables.m_p, mg = w.tables.m_g;
   const int m = 9 * K + K * (mp + mg);
   QpProblem& p = f->problem;
@@ -241,7 +249,7 @@ std::unique_ptr<FormulationQp> BuildSparse(const MpcWorkspace& w, const MpcOptio
 /// Builds the condensed formulation (MPC-010): variables U (3K); P = 2Q̃ dense; stage rows of
 /// step k on u_0..u_{k−1} (3k coefficients): h S Ψ_k U ≤ b − h S Φ_k x0.
 std::unique_ptr<FormulationQp> BuildCondensed(const MpcWorkspace& w, const MpcOptions& o) {
-  auto f = std::make_unique<FormulationQp>(IpmOptions(o));
+  auto f = std::make_unique<FormulationQp>(IpmOptions(o), ActiveSetOptions(o));
   const int K = w.horizon, n = 3 * K, mp = w.tables.m_p, mg = w.tables.m_g;
   const int m = K * (mp + mg);
   QpProblem& p = f->problem;
@@ -410,16 +418,24 @@ namespace {
 // The search state of one Solve call (no allocation: refers to preallocated workspace).
 class Search {
  public:
-  Search(MpcWorkspace& w, const MpcOptions& o, MpcResult& r, int n0, int n_eff, QpFormulation formulation)
-      : w_(w), o_(o), r_(r), n0_(n0), n_eff_(n_eff), condensed_(formulation == QpFormulation::kCondensed) {
+  Search(MpcWorkspace& w, const MpcOptions& o, MpcResult& r, int n0, int n_eff, QpFormulation formulation,
+         QpBackend backend)
+      : w_(w), o_(o), r_(r), n0_(n0), n_eff_(n_eff), condensed_(formulation == QpFormulation::kCondensed),
+        active_set_(backend == QpBackend::kActiveSet) {
     f_ = condensed_ ? w.condensed_qp.get() : w.sparse.get();
   }
 
   // Solves the QP for the current w_.lo / w_.hi.
   QpOutcome SolveCurrent(double* cost) {
     internal::WriteStages(w_, *f_, condensed_);
-    f_->solver.Update(f_->problem);
-    const QpSummary& s = f_->solver.Solve();
+    const QpSummary* summary = nullptr;
+    if (active_set_) {
+      summary = &f_->active_set.Solve(f_->problem);
+    } else {
+      f_->solver.Update(f_->problem);
+      summary = &f_->solver.Solve();
+    }
+    const QpSummary& s = *summary;
     ++r_.qp_solves;
     if (s.status == QpStatus::kSolved || s.status == QpStatus::kSolvedInaccurate) {
       *cost = s.objective;
@@ -442,7 +458,8 @@ class Search {
       found_ = true;
       best_cost_ = cost;
       best_ = t;
-      w_.best_x = f_->solver.solution().x;  // same size every time: no reallocation
+      // Same size every time: no reallocation.
+      w_.best_x = active_set_ ? f_->active_set.solution().x : f_->solver.solution().x;
       for (int k = 0; k <= w_.horizon; ++k) w_.best_stance[k] = w_.lo[k];
     }
     return out;
@@ -550,6 +567,7 @@ class Search {
   MpcResult& r_;
   int n0_, n_eff_;
   bool condensed_;
+  bool active_set_;
   internal::FormulationQp* f_ = nullptr;
   bool found_ = false;
   double best_cost_ = 0.0;
@@ -632,7 +650,7 @@ void FillTrajectory(const MpcWorkspace& w, QpFormulation formulation, MpcResult&
 }  // namespace
 
 const MpcResult& MpcSolver::Solve(const ComState& x0, int start_stance, const Vec3& target) {
-  return SolveInternal(x0, start_stance, target, nullptr, options_.formulation);
+  return SolveInternal(x0, start_stance, target, nullptr, options_.formulation, options_.backend);
 }
 
 const MpcResult& MpcSolver::SolveTiming(const ComState& x0, int start_stance, const Vec3& target,
@@ -641,16 +659,26 @@ const MpcResult& MpcSolver::SolveTiming(const ComState& x0, int start_stance, co
   if (timing.size != options_.lookahead || !IsValidTiming(timing, options_.horizon, &why)) {
     throw std::invalid_argument("timing: " + (why.empty() ? std::string("size differs from the lookahead") : why));
   }
-  return SolveInternal(x0, start_stance, target, &timing, formulation);
+  return SolveInternal(x0, start_stance, target, &timing, formulation, options_.backend);
+}
+
+const MpcResult& MpcSolver::SolveTiming(const ComState& x0, int start_stance, const Vec3& target,
+                                        const Timing& timing, QpFormulation formulation, QpBackend backend) {
+  std::string why;
+  if (timing.size != options_.lookahead || !IsValidTiming(timing, options_.horizon, &why)) {
+    throw std::invalid_argument("timing: " + (why.empty() ? std::string("size differs from the lookahead") : why));
+  }
+  return SolveInternal(x0, start_stance, target, &timing, formulation, backend);
 }
 
 const MpcResult& MpcSolver::SolveInternal(const ComState& x0, int start_stance, const Vec3& target,
-                                          const Timing* fixed, QpFormulation formulation) {
+                                          const Timing* fixed, QpFormulation formulation, QpBackend backend) {
   const Clock clock;
   MpcResult& r = result_;
   r.trajectory.clear();
   r.search = options_.search;
   r.formulation = formulation;
+  r.backend = backend;
   r.start_stance = start_stance;
   r.timings = NoSwitchTiming(options_.lookahead, options_.horizon);
   r.cost = 0.0;
@@ -694,7 +722,7 @@ const MpcResult& MpcSolver::SolveInternal(const ComState& x0, int start_stance, 
   w.free_response.noalias() = w.condensed.phi * w.x0;
   internal::WriteCycle(w, *f, condensed, options_);
 
-  Search search(w, options_, r, start_stance, n_eff, formulation);
+  Search search(w, options_, r, start_stance, n_eff, formulation, backend);
   Timing t = NoSwitchTiming(options_.lookahead, options_.horizon);
   if (fixed != nullptr) {
     r.candidates = 1;

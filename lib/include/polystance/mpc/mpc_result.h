@@ -23,6 +23,12 @@ enum class QpFormulation {
   kCondensed,  ///< X = Φx0 + ΨU, jerks only, dense ([paper] eq. 16–23)
 };
 
+/// Which QP solver runs the QPs (both see the same QpProblem).
+enum class QpBackend {
+  kInteriorPoint,  ///< QpIpmSolver: one Setup per formulation, Update + Solve per QP
+  kActiveSet,      ///< QpActiveSetSolver (dense Goldfarb–Idnani): the paper-like baseline
+};
+
 enum class MpcStatus {
   kOk,                ///< a feasible timing was found; its trajectory is optimal for the search
   kInfeasible,        ///< infeasible start, or no candidate timing is feasible; `message` says why
@@ -34,6 +40,7 @@ enum class MpcStatus {
 std::string ToString(TimingSearch search);
 std::string ToString(QpFormulation formulation);
 std::string ToString(MpcStatus status);
+std::string ToString(QpBackend backend);
 /// Parses "mintim" | "exhaustive" | "fast"; false otherwise.
 bool ParseTimingSearch(const std::string& text, TimingSearch* search);
 
@@ -45,6 +52,7 @@ struct MpcOptions {
   double jerk_weight = 1e-4;   ///< Wu in Wu‖U‖²; > 0 keeps the QP strictly convex
   TimingSearch search = TimingSearch::kFast;
   QpFormulation formulation = QpFormulation::kSparse;
+  QpBackend backend = QpBackend::kInteriorPoint;
   /// Start check (MPC-014): c_0 ∈ P_{N0} and c̈_0 ∈ G_{N0} up to this violation [m, m/s²].
   double start_tolerance = 1e-7;
   /// Branch and bound prunes a family when its bound ≥ best − prune_tolerance·(1 + |best|).
@@ -74,6 +82,7 @@ struct MpcResult {
   std::string message = "Solve was not called.";
   TimingSearch search = TimingSearch::kFast;
   QpFormulation formulation = QpFormulation::kSparse;
+  QpBackend backend = QpBackend::kInteriorPoint;
   int start_stance = 0;
   Timing timings;             ///< τ_1..τ_N of the returned trajectory (MPC-006)
   double cost = 0.0;          ///< ‖X − X̄‖²_Wx + Wu‖U‖² over k = 1..K (MPC-003)

@@ -40,10 +40,14 @@ class MpcSolver {
   /// kOk with the trajectory, or kInfeasible. Throws std::invalid_argument for an invalid timing.
   const MpcResult& SolveTiming(const ComState& x0, int start_stance, const Vec3& target, const Timing& timing,
                                QpFormulation formulation);
+  /// The same with an explicit backend.
+  const MpcResult& SolveTiming(const ComState& x0, int start_stance, const Vec3& target, const Timing& timing,
+                               QpFormulation formulation, QpBackend backend);
 
   /// Changes the search or formulation without rebuilding (patterns depend on neither).
   void SetSearch(TimingSearch search) { options_.search = search; }
   void SetFormulation(QpFormulation formulation) { options_.formulation = formulation; }
+  void SetBackend(QpBackend backend) { options_.backend = backend; }
 
   const MpcResult& result() const { return result_; }
   const MpcOptions& options() const { return options_; }
@@ -55,7 +59,7 @@ class MpcSolver {
 
  private:
   const MpcResult& SolveInternal(const ComState& x0, int start_stance, const Vec3& target, const Timing* fixed,
-                                 QpFormulation formulation);
+                                 QpFormulation formulation, QpBackend backend);
 
   std::vector<StanceConstraints> stances_;
   MpcOptions options_;
