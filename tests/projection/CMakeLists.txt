@@ -1,0 +1,1 @@
+polystance_add_test(recursive_projection_test SOURCES recursive_projection_test.cc DEPS polystance::geometry)
