@@ -419,9 +419,9 @@ namespace {
 class Search {
  public:
   Search(MpcWorkspace& w, const MpcOptions& o, MpcResult& r, int n0, int n_eff, QpFormulation formulation,
-         QpBackend backend)
+         QpBackend backend, int earliest)
       : w_(w), o_(o), r_(r), n0_(n0), n_eff_(n_eff), condensed_(formulation == QpFormulation::kCondensed),
-        active_set_(backend == QpBackend::kActiveSet) {
+        active_set_(backend == QpBackend::kActiveSet), earliest_(earliest) {
     f_ = condensed_ ? w.condensed_qp.get() : w.sparse.get();
   }
 
@@ -466,6 +466,7 @@ class Search {
   }
 
   void Mintim(Timing& t, int j, int start) {
+    if (j == 0) start = std::max(start, earliest_);
     if (j == n_eff_ - 1) {
       for (int tau = w_.horizon; tau >= start; --tau) {
         t.tau[j] = tau;
@@ -481,6 +482,7 @@ class Search {
 
   void Exhaustive(Timing& t) {
     ForEachStaircase(w_.horizon, n_eff_, [&](const Timing& s) {
+      if (n_eff_ > 0 && s.tau[0] < earliest_) return;
       for (int j = 0; j < n_eff_; ++j) t.tau[j] = s.tau[j];
       Candidate(t);
     });
@@ -511,6 +513,7 @@ class Search {
       root.lo[j] = 0;
       root.hi[j] = K;
     }
+    if (n_eff_ > 0) root.lo[0] = std::min(earliest_, K);
     stack[top++] = root;
     while (top > 0) {
       Node nd = stack[--top];
@@ -568,6 +571,7 @@ class Search {
   int n0_, n_eff_;
   bool condensed_;
   bool active_set_;
+  int earliest_ = 0;  // τ_1 ≥ earliest_
   internal::FormulationQp* f_ = nullptr;
   bool found_ = false;
   double best_cost_ = 0.0;
@@ -653,6 +657,13 @@ const MpcResult& MpcSolver::Solve(const ComState& x0, int start_stance, const Ve
   return SolveInternal(x0, start_stance, target, nullptr, options_.formulation, options_.backend);
 }
 
+const MpcResult& MpcSolver::Solve(const ComState& x0, int start_stance, const Vec3& target, int earliest_switch) {
+  if (earliest_switch < 0 || earliest_switch > options_.horizon) {
+    throw std::invalid_argument("earliest_switch: " + std::to_string(earliest_switch) + " outside 0..K");
+  }
+  return SolveInternal(x0, start_stance, target, nullptr, options_.formulation, options_.backend, earliest_switch);
+}
+
 const MpcResult& MpcSolver::SolveTiming(const ComState& x0, int start_stance, const Vec3& target,
                                         const Timing& timing, QpFormulation formulation) {
   std::string why;
@@ -672,7 +683,8 @@ const MpcResult& MpcSolver::SolveTiming(const ComState& x0, int start_stance, co
 }
 
 const MpcResult& MpcSolver::SolveInternal(const ComState& x0, int start_stance, const Vec3& target,
-                                          const Timing* fixed, QpFormulation formulation, QpBackend backend) {
+                                          const Timing* fixed, QpFormulation formulation, QpBackend backend,
+                                          int earliest_switch) {
   const Clock clock;
   MpcResult& r = result_;
   r.trajectory.clear();
@@ -722,7 +734,7 @@ const MpcResult& MpcSolver::SolveInternal(const ComState& x0, int start_stance, 
   w.free_response.noalias() = w.condensed.phi * w.x0;
   internal::WriteCycle(w, *f, condensed, options_);
 
-  Search search(w, options_, r, start_stance, n_eff, formulation, backend);
+  Search search(w, options_, r, start_stance, n_eff, formulation, backend, earliest_switch);
   Timing t = NoSwitchTiming(options_.lookahead, options_.horizon);
   if (fixed != nullptr) {
     r.candidates = 1;

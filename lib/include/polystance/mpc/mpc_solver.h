@@ -35,6 +35,10 @@ class MpcSolver {
   /// stances) toward `target`. Throws std::invalid_argument naming `start_stance`, `x0` or
   /// `target` for an index out of range or a non-finite value.
   const MpcResult& Solve(const ComState& x0, int start_stance, const Vec3& target);
+  /// The same, restricted to timings with τ_1 ≥ earliest_switch (MPC-016: an end-effector still
+  /// moving keeps the current stance at least that many steps). Throws std::invalid_argument
+  /// naming `earliest_switch` unless 0 ≤ earliest_switch ≤ K.
+  const MpcResult& Solve(const ComState& x0, int start_stance, const Vec3& target, int earliest_switch);
 
   /// Solves the QP of one fixed timing (MPC-006) with the given formulation (MPC-009, MPC-010):
   /// kOk with the trajectory, or kInfeasible. Throws std::invalid_argument for an invalid timing.
@@ -59,7 +63,7 @@ class MpcSolver {
 
  private:
   const MpcResult& SolveInternal(const ComState& x0, int start_stance, const Vec3& target, const Timing* fixed,
-                                 QpFormulation formulation, QpBackend backend);
+                                 QpFormulation formulation, QpBackend backend, int earliest_switch = 0);
 
   std::vector<StanceConstraints> stances_;
   MpcOptions options_;
