@@ -142,6 +142,9 @@ class Simplex {
 
   Matrix a_;                     // R A: rows equilibrated by powers of two
   Vector b_, row_scale_;         // R b and diag(R)
+  // The nonzeros of R A by column (pricing and column loads cost O(nnz), not O(mn)).
+  std::vector<Index> col_start_, row_index_;
+  std::vector<Scalar> value_;
   Vector lower_, upper_, cost_;  // extended bounds and costs, total_
   Vector x_;                     // values of all variables, total_
   std::vector<VariableStatus> status_;

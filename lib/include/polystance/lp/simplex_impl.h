@@ -61,6 +61,17 @@ void Simplex<Scalar>::Load(const LpProblem<Scalar>& problem) {
     a_.row(i) *= row_scale_[i];
     b_[i] *= row_scale_[i];
   }
+  col_start_.assign(n_ + 1, 0);
+  row_index_.clear();
+  value_.clear();
+  for (Index j = 0; j < n_; ++j) {
+    for (Index i = 0; i < m_; ++i)
+      if (a_(i, j) != Scalar(0)) {
+        row_index_.push_back(i);
+        value_.push_back(a_(i, j));
+      }
+    col_start_[j + 1] = static_cast<Index>(row_index_.size());
+  }
   x_ = Vector::Zero(total_);
   status_.assign(total_, VariableStatus::kAtLower);
   basic_.assign(m_, 0);
@@ -166,8 +177,10 @@ void Simplex<Scalar>::SetBasis(const LpBasis& basis) {
 
 template <class Scalar>
 Scalar Simplex<Scalar>::ColumnDot(Index j, const Vector& v) const {
-  if (j < n_) return a_.col(j).dot(v);
-  return v[j - n_];
+  if (j >= n_) return v[j - n_];
+  Scalar sum(0);
+  for (Index p = col_start_[j]; p < col_start_[j + 1]; ++p) sum += value_[p] * v[row_index_[p]];
+  return sum;
 }
 
 template <class Scalar>
@@ -282,22 +295,21 @@ void Simplex<Scalar>::Ftran(Vector& v) {
   for (Index k = 0; k < m_; ++k) {
     const Scalar wk = w[k];
     if (wk == Scalar(0)) continue;
-    for (Index i = k + 1; i < m_; ++i) w[i] -= lu_(i, k) * wk;
+    w.tail(m_ - k - 1) -= wk * lu_.col(k).tail(m_ - k - 1);
   }
   for (Index k = m_ - 1; k >= 0; --k) {
     w[k] /= lu_(k, k);
     const Scalar wk = w[k];
     if (wk == Scalar(0)) continue;
-    for (Index i = 0; i < k; ++i) w[i] -= lu_(i, k) * wk;
+    w.head(k) -= wk * lu_.col(k).head(k);
   }
-  for (Index k = 0; k < m_; ++k) v[k] = w[k];
+  v = w;
   for (int e = 0; e < eta_count_; ++e) {
+    // E v: t = v_r/α_r at r, v_i − α_i t elsewhere.
     const Index r = eta_row_[e];
     const Scalar t = v[r] / eta_alpha_(r, e);
+    if (t != Scalar(0)) v -= t * eta_alpha_.col(e);
     v[r] = t;
-    if (t == Scalar(0)) continue;
-    for (Index i = 0; i < m_; ++i)
-      if (i != r) v[i] -= eta_alpha_(i, e) * t;
   }
 }
 
@@ -305,23 +317,15 @@ void Simplex<Scalar>::Ftran(Vector& v) {
 template <class Scalar>
 void Simplex<Scalar>::Btran(Vector& v) {
   for (int e = eta_count_ - 1; e >= 0; --e) {
+    // (Eᵀv)_r = (v_r − Σ_{i≠r} α_i v_i)/α_r, the sum taken as αᵀv − α_r v_r.
     const Index r = eta_row_[e];
-    Scalar s = v[r];
-    for (Index i = 0; i < m_; ++i)
-      if (i != r) s -= eta_alpha_(i, e) * v[i];
-    v[r] = s / eta_alpha_(r, e);
+    const Scalar ar = eta_alpha_(r, e);
+    const Scalar dot = eta_alpha_.col(e).dot(v);
+    v[r] = (v[r] - (dot - ar * v[r])) / ar;
   }
   Vector& w = work_;
-  for (Index k = 0; k < m_; ++k) {
-    Scalar s = v[k];
-    for (Index i = 0; i < k; ++i) s -= lu_(i, k) * w[i];
-    w[k] = s / lu_(k, k);
-  }
-  for (Index k = m_ - 1; k >= 0; --k) {
-    Scalar s = w[k];
-    for (Index i = k + 1; i < m_; ++i) s -= lu_(i, k) * w[i];
-    w[k] = s;
-  }
+  for (Index k = 0; k < m_; ++k) w[k] = (v[k] - lu_.col(k).head(k).dot(w.head(k))) / lu_(k, k);
+  for (Index k = m_ - 1; k >= 0; --k) w[k] -= lu_.col(k).tail(m_ - k - 1).dot(w.tail(m_ - k - 1));
   for (Index k = 0; k < m_; ++k) v[perm_[k]] = w[k];
 }
 
@@ -332,7 +336,7 @@ void Simplex<Scalar>::ComputeBasicValues() {
     if (status_[j] == VariableStatus::kBasic) continue;
     const Scalar xj = x_[j];
     if (xj == Scalar(0)) continue;
-    for (Index i = 0; i < m_; ++i) rhs_[i] -= a_(i, j) * xj;
+    for (Index p = col_start_[j]; p < col_start_[j + 1]; ++p) rhs_[row_index_[p]] -= value_[p] * xj;
   }
   Ftran(rhs_);
   for (Index k = 0; k < m_; ++k) x_[basic_[k]] = rhs_[k];
@@ -349,10 +353,10 @@ Scalar Simplex<Scalar>::BasicResidual() {
   for (Index j = 0; j < n_; ++j) {
     const Scalar xj = x_[j];
     if (xj == Scalar(0)) continue;
-    for (Index i = 0; i < m_; ++i) {
-      const Scalar t = a_(i, j) * xj;
-      rhs_[i] += t;
-      work_[i] += Traits::Abs(t);
+    for (Index p = col_start_[j]; p < col_start_[j + 1]; ++p) {
+      const Scalar t = value_[p] * xj;
+      rhs_[row_index_[p]] += t;
+      work_[row_index_[p]] += Traits::Abs(t);
     }
   }
   for (Index i = 0; i < m_; ++i) {
@@ -522,7 +526,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     // FTRAN: α = B⁻¹ A_q; x_q moves by σθ, the basic variables by −σθα.
     for (Index i = 0; i < m_; ++i) alpha_[i] = Scalar(0);
     if (q < n_) {
-      for (Index i = 0; i < m_; ++i) alpha_[i] = a_(i, q);
+      for (Index p = col_start_[q]; p < col_start_[q + 1]; ++p) alpha_[row_index_[p]] = value_[p];
     } else {
       alpha_[q - n_] = Scalar(1);
     }
