@@ -253,6 +253,27 @@ TEST(DoubleDescription, GEO_020_NearDegenerateGeneratorsWithinTolerance) {
     for (const auto& f : h0.inequalities) EXPECT_LE(DotRow(f, g), 1e-12);
 }
 
+// Regression (found by the GEO_018 property): a ray entry that should be 0 came out as −1e−17;
+// the zero test scaled by Σ|a_k r_k| then called a·r = −1e−17 nonzero for a = e_3, and the H → V
+// pass produced duplicate and spurious rays. The zero test now scales by ‖a‖₁·‖r‖∞.
+TEST(DoubleDescription, GEO_020_TinyEntryCountsAsZero) {
+  ConeGenerators<double> v;
+  v.dim = 5;
+  v.rays = {{-2, -2, -2, -2, -2}, {-2, -2, 0, -2, -1}, {-2, -1, 0, -2, -2}, {-2, -2, 0, -1, -2},
+            {-2, -2, -2, -2, -1}, {-2, -2, -2, 0, -2}, {-2, -2, 0, 1, -2}};
+  auto h = ComputeConeFaces(v);
+  ExpectFaceFormOf(v.rays, h);
+  auto back = ComputeConeGenerators(h);
+  ASSERT_EQ(back.summary.status, DdStatus::kOk);
+  EXPECT_TRUE(back.lines.empty());
+  EXPECT_TRUE(SameDirections(Distinct(back.rays), back.rays));  // no duplicates
+  for (const auto& r : back.rays) {
+    bool is_generator = false;
+    for (const auto& g : v.rays) is_generator |= SameDirection(r, g);
+    EXPECT_TRUE(is_generator);
+  }
+}
+
 TEST(DoubleDescription, GEO_022_ContractsAndOptions) {
   ConeGenerators<double> v;
   v.dim = 3;

@@ -15,7 +15,7 @@
 /// (R°, L°) give C = {x : r°ᵀx ≤ 0 ∀ r° ∈ R°, l°ᵀx = 0 ∀ l° ∈ L°}: facets and equalities of C.
 ///
 /// Tolerance for double: input rows are scaled to unit ∞-norm and rays are kept at unit ∞-norm;
-/// aᵀr is zero iff |aᵀr| ≤ relative_tolerance · Σ_i |a_i r_i|. Exact types decide exactly.
+/// aᵀr is zero iff |aᵀr| ≤ relative_tolerance · ‖a‖₁ · ‖r‖∞. Exact types decide exactly.
 
 #include <algorithm>
 #include <bit>
@@ -39,7 +39,7 @@ enum class DdStatus {
 std::string ToString(DdStatus status);
 
 struct DdOptions {
-  /// aᵀr counts as 0 iff |aᵀr| ≤ relative_tolerance · Σ|a_i r_i| (double only).
+  /// aᵀr counts as 0 iff |aᵀr| ≤ relative_tolerance · ‖a‖₁ · ‖r‖∞ (double only).
   double relative_tolerance = 1e-10;
   /// Cap on the number of rays of an intermediate cone (memory guard).
   int max_rays = 2'000'000;
@@ -173,12 +173,15 @@ class DoubleDescription {
       for (int k = 0; k < d_; ++k) s = s + a[k] * x[k];
       *is_zero = s == T(0);
     } else {
-      double mag = 0.0;
+      // Scale ‖a‖₁·‖x‖∞, not Σ|a_k x_k|: an entry of x that should be 0 carries an error relative
+      // to ‖x‖, so a product of two tiny terms must still count as zero.
+      double a1 = 0.0, xinf = 0.0;
       for (int k = 0; k < d_; ++k) {
         s += a[k] * x[k];
-        mag += std::abs(a[k] * x[k]);
+        a1 += std::abs(a[k]);
+        xinf = std::max(xinf, std::abs(x[k]));
       }
-      *is_zero = std::abs(s) <= options_.relative_tolerance * mag;
+      *is_zero = std::abs(s) <= options_.relative_tolerance * a1 * xinf;
     }
     return s;
   }
