@@ -48,7 +48,7 @@ void Run(int horizon, int problems) {
   options.lookahead = 2;
   MpcSolver solver(plan, options);
   const QpFormulation sparse = QpFormulation::kSparse, condensed = QpFormulation::kCondensed;
-  const QpBackend ipm = QpBackend::kInteriorPoint, as = QpBackend::kActiveSet;
+  const QpBackend ipm = QpBackend::kInteriorPoint, as = QpBackend::kActiveSet, lazy = QpBackend::kActiveSetLazy;
   // Row 0, the paper's method (condensed QPs, dual active set, Algorithm 1), is the baseline.
   std::vector<Row> rows = {{"mintim condensed-AS", TimingSearch::kMintim, condensed, as},
                            {"mintim sparse-IPM", TimingSearch::kMintim, sparse, ipm},
@@ -56,7 +56,10 @@ void Run(int horizon, int problems) {
                            {"exhaustive cond.-AS", TimingSearch::kExhaustive, condensed, as},
                            {"exhaustive sparse-IPM", TimingSearch::kExhaustive, sparse, ipm},
                            {"fast condensed-AS", TimingSearch::kFast, condensed, as},
-                           {"fast sparse-IPM", TimingSearch::kFast, sparse, ipm}};
+                           {"fast sparse-IPM", TimingSearch::kFast, sparse, ipm},
+                           {"mintim cond.-AS-lazy", TimingSearch::kMintim, condensed, lazy},
+                           {"exhaustive AS-lazy", TimingSearch::kExhaustive, condensed, lazy},
+                           {"fast cond.-AS-lazy", TimingSearch::kFast, condensed, lazy}};
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> d(-1.0, 1.0);
   int solved = 0;

@@ -46,7 +46,7 @@ void ExpectChecked(const Case& c, const MpcResult& r) {
   EXPECT_TRUE(check.ok) << check.Report();
 }
 
-TEST(MpcQp, MPC_009_MPC_010_SparseAndCondensedAgreeOnEveryCandidate) {
+TEST(MpcQp, MPC_009_MPC_010_MPC_019_SparseAndCondensedAgreeOnEveryCandidate) {
   const Case c = SmallCase(6, 2, 1);
   MpcSolver solver(c.stances, c.options);
   int feasible = 0, infeasible = 0;
@@ -57,6 +57,9 @@ TEST(MpcQp, MPC_009_MPC_010_SparseAndCondensedAgreeOnEveryCandidate) {
         solver.SolveTiming(c.x0, c.n0, c.target, t, QpFormulation::kCondensed, QpBackend::kActiveSet);
     ASSERT_EQ(sparse.status, dense.status) << t.ToString() << ": " << sparse.message << " / " << dense.message;
     ASSERT_EQ(sparse.status, active.status) << t.ToString() << ": " << sparse.message << " / " << active.message;
+    const MpcResult lazy =
+        solver.SolveTiming(c.x0, c.n0, c.target, t, QpFormulation::kCondensed, QpBackend::kActiveSetLazy);
+    ASSERT_EQ(sparse.status, lazy.status) << t.ToString() << ": " << sparse.message << " / " << lazy.message;
     if (sparse.status == MpcStatus::kOk) {
       ++feasible;
       EXPECT_NEAR(sparse.cost, dense.cost, 1e-7 * (1 + sparse.cost)) << t.ToString();
@@ -64,6 +67,8 @@ TEST(MpcQp, MPC_009_MPC_010_SparseAndCondensedAgreeOnEveryCandidate) {
       ExpectChecked(c, dense);
       ExpectChecked(c, active);
       EXPECT_NEAR(sparse.cost, active.cost, 1e-7 * (1 + sparse.cost)) << t.ToString();
+      ExpectChecked(c, lazy);
+      EXPECT_NEAR(sparse.cost, lazy.cost, 1e-7 * (1 + sparse.cost)) << t.ToString();
       for (int k = 0; k <= c.options.horizon; ++k) {
         EXPECT_LT((sparse.trajectory[k].c - dense.trajectory[k].c).norm(), 1e-5) << t.ToString() << " k " << k;
       }
@@ -105,6 +110,15 @@ TEST(MpcSearch, MPC_011_MPC_012_MPC_013_SearchesAgreeAndAreChecked) {
       const MpcResult fast_active = solver.Solve(c.x0, c.n0, c.target);
       ExpectChecked(c, fast_active);
       EXPECT_NEAR(fast_active.cost, exhaustive.cost, 1e-7 * (1 + exhaustive.cost));
+      solver.SetBackend(QpBackend::kActiveSetLazy);
+      for (TimingSearch search : {TimingSearch::kFast, TimingSearch::kExhaustive}) {
+        solver.SetSearch(search);
+        const MpcResult lazy = solver.Solve(c.x0, c.n0, c.target);
+        ExpectChecked(c, lazy);
+        EXPECT_NEAR(lazy.cost, exhaustive.cost, 1e-7 * (1 + exhaustive.cost)) << ToString(search);
+        EXPECT_GE(lazy.lazy_rounds, lazy.qp_solves);
+      }
+      solver.SetSearch(TimingSearch::kFast);
       solver.SetBackend(QpBackend::kInteriorPoint);
       solver.SetFormulation(QpFormulation::kSparse);
       solver.SetSearch(TimingSearch::kMintim);
@@ -180,6 +194,9 @@ TEST(MpcSearch, MPC_014_ContractsAndOptions) {
   bad.size = 2;
   bad.tau = {3, 3};
   EXPECT_THROW(solver.SolveTiming(c.x0, 0, c.target, bad, QpFormulation::kSparse), std::invalid_argument);
+  EXPECT_THROW(solver.SolveTiming(c.x0, 0, c.target, NoSwitchTiming(2, 6), QpFormulation::kSparse,
+                                  QpBackend::kActiveSetLazy),
+               std::invalid_argument);
   MpcOptions o = c.options;
   o.jerk_weight = 0.0;
   MpcSolver invalid(c.stances, o);

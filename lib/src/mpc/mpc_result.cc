@@ -37,6 +37,7 @@ std::string ToString(QpBackend backend) {
   switch (backend) {
     case QpBackend::kInteriorPoint: return "interior_point";
     case QpBackend::kActiveSet: return "active_set";
+    case QpBackend::kActiveSetLazy: return "active_set_lazy";
   }
   return "unknown";
 }
@@ -77,6 +78,9 @@ bool MpcOptions::Validate(std::string* why) const {
   if (!positive(start_tolerance)) return fail("start_tolerance: must be finite and > 0");
   if (!positive(prune_tolerance)) return fail("prune_tolerance: must be finite and > 0");
   if (!positive(qp_tolerance)) return fail("qp_tolerance: must be finite and > 0");
+  if (backend == QpBackend::kActiveSetLazy && formulation != QpFormulation::kCondensed) {
+    return fail("backend: active_set_lazy needs the condensed formulation");
+  }
   return true;
 }
 

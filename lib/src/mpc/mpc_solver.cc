@@ -52,6 +52,19 @@ struct FormulationQp {
   FormulationQp(const QpIpmSolver::Options& o, const QpActiveSetSolver::Options& a) : solver(o), active_set(a) {}
 };
 
+/// The reduced condensed QP of constraint generation (MPC-019): `capacity` rows with a full dense
+/// pattern on U; rows past `count` are unbounded (skipped by the active-set solver).
+struct LazyQp {
+  QpProblem problem;
+  QpActiveSetSolver solver;
+  int capacity = 0;
+  int count = 0;
+  std::vector<int> row_step, row_index;  // (k, r) of each working row
+  std::vector<char> in_set;              // (k − 1)·(m_P + m_G) + r
+  Eigen::VectorXd states;                // Φx0 + ΨU (9K)
+  explicit LazyQp(const QpActiveSetSolver::Options& o) : solver(o) {}
+};
+
 struct MpcWorkspace {
   int horizon = 0;
   double dt = 0.0;
@@ -60,6 +73,7 @@ struct MpcWorkspace {
   CondensedModel condensed;
   StageTables tables;
   std::unique_ptr<FormulationQp> sparse, condensed_qp;
+  std::unique_ptr<LazyQp> lazy;
   int setups = 0;
   // Cycle data.
   Vec9 x0;
@@ -288,6 +302,33 @@ std::unique_ptr<FormulationQp> BuildCondensed(const MpcWorkspace& w, const MpcOp
   return f;
 }
 
+std::unique_ptr<LazyQp> BuildLazy(const MpcWorkspace& w, const MpcOptions& o, const QpProblem& condensed) {
+  auto z = std::make_unique<LazyQp>(ActiveSetOptions(o));
+  const int K = w.horizon, n = 3 * K, total = K * (w.tables.m_p + w.tables.m_g);
+  z->capacity = std::min(total, 24 * K);
+  QpProblem& p = z->problem;
+  p.name = "mpc_condensed_lazy";
+  p.P = condensed.P;
+  p.q = condensed.q;
+  p.r = condensed.r;
+  std::vector<Eigen::Triplet<double, int>> trip;
+  for (int i = 0; i < z->capacity; ++i) {
+    for (int c = 0; c < n; ++c) trip.emplace_back(i, c, 0.0);
+  }
+  p.A.resize(z->capacity, n);
+  p.A.setFromTriplets(trip.begin(), trip.end());
+  p.A.makeCompressed();
+  p.l = Eigen::VectorXd::Constant(z->capacity, -kInf);
+  p.u = Eigen::VectorXd::Constant(z->capacity, kInf);
+  p.lb = Eigen::VectorXd::Constant(n, -kInf);
+  p.ub = Eigen::VectorXd::Constant(n, kInf);
+  z->row_step.assign(z->capacity, 0);
+  z->row_index.assign(z->capacity, 0);
+  z->in_set.assign(total, 0);
+  z->states.setZero(9 * K);
+  return z;
+}
+
 namespace {
 
 // Cycle data (x0, target) into a formulation.
@@ -309,6 +350,26 @@ void WriteCycle(MpcWorkspace& w, FormulationQp& f, bool condensed, const MpcOpti
     p.q.noalias() = (2.0 * o.state_weight) * (w.condensed.psi.transpose() * err);
     p.r = o.state_weight * err.squaredNorm();
   }
+}
+
+// Row r (0..m_P+m_G−1) of step k for the stance range w.lo[k]..w.hi[k]: unit normal and bounds;
+// rows beyond the stance's count are unbounded padding (MPC-009).
+inline void StageRow(const MpcWorkspace& w, int k, int r, Eigen::Matrix<double, 1, 3>* h, double* lo, double* hi) {
+  const StageTables& t = w.tables;
+  const int s = w.lo[k], d = w.hi[k] - w.lo[k], mp = t.m_p;
+  const bool is_p = r < mp;
+  const int local = is_p ? r : r - mp;
+  const RowMatrix3& rows = is_p ? t.p_rows[s] : t.g_rows[s];
+  if (rows.rows() == 0) {
+    *h << 1.0, 0.0, 0.0;
+    *lo = -kInf;
+    *hi = kInf;
+    return;
+  }
+  const bool pad = local >= rows.rows();
+  *h = rows.row(pad ? 0 : local);
+  *lo = pad || is_p ? -kInf : t.g_lo_relaxed[s][d][local];
+  *hi = pad ? kInf : (is_p ? t.p_hi_relaxed[s][d][local] : t.g_hi_relaxed[s][d][local]);
 }
 
 // Stage rows of every step from the stance ranges w.lo[k]..w.hi[k] (equal for a candidate).
@@ -421,19 +482,115 @@ class Search {
   Search(MpcWorkspace& w, const MpcOptions& o, MpcResult& r, int n0, int n_eff, QpFormulation formulation,
          QpBackend backend, int earliest)
       : w_(w), o_(o), r_(r), n0_(n0), n_eff_(n_eff), condensed_(formulation == QpFormulation::kCondensed),
-        active_set_(backend == QpBackend::kActiveSet), earliest_(earliest) {
+        active_set_(backend != QpBackend::kInteriorPoint), lazy_(backend == QpBackend::kActiveSetLazy),
+        earliest_(earliest) {
     f_ = condensed_ ? w.condensed_qp.get() : w.sparse.get();
+  }
+
+  // Constraint generation on the condensed QP (MPC-019). The working set of the previous QP seeds
+  // this one (a warm start from the neighbouring candidate); the result is the optimum of the full
+  // QP because the reduced optimum satisfies every row, and infeasibility of the reduced QP
+  // implies that of the full one.
+  QpOutcome SolveLazy(double* cost, bool* fallback) {
+    internal::LazyQp& z = *w_.lazy;
+    const int K = w_.horizon, block = w_.tables.m_p + w_.tables.m_g, mp = w_.tables.m_p;
+    if (z.count > z.capacity / 2) {
+      for (int i = 0; i < z.count; ++i) z.in_set[(z.row_step[i] - 1) * block + z.row_index[i]] = 0;
+      z.count = 0;
+    }
+    QpProblem& p = z.problem;
+    double* values = p.A.valuePtr();
+    const int n = 3 * K;
+    const double tol = 1e-9;
+    for (int round = 0; round < 4 * K + 8; ++round) {
+      ++r_.lazy_rounds;
+      // Column-major full pattern: value (i, c) at c·capacity + i.
+      for (int i = 0; i < z.capacity; ++i) {
+        if (i >= z.count) {
+          p.l[i] = -std::numeric_limits<double>::infinity();
+          p.u[i] = std::numeric_limits<double>::infinity();
+          continue;
+        }
+        const int k = z.row_step[i], r = z.row_index[i];
+        Eigen::Matrix<double, 1, 3> h;
+        double lo, hi;
+        internal::StageRow(w_, k, r, &h, &lo, &hi);
+        const int sel = 9 * (k - 1) + (r < mp ? 0 : 6);
+        for (int c = 0; c < n; ++c) {
+          values[c * z.capacity + i] = c < 3 * k ? h[0] * w_.condensed.psi(sel, c) + h[1] * w_.condensed.psi(sel + 1, c) +
+                                                       h[2] * w_.condensed.psi(sel + 2, c)
+                                                 : 0.0;
+        }
+        const double offset = h.dot(w_.free_response.segment<3>(sel));
+        p.l[i] = lo - offset;
+        p.u[i] = hi - offset;
+      }
+      const QpSummary& s = z.solver.Solve(p);
+      if (s.status == QpStatus::kPrimalInfeasible) return QpOutcome::kInfeasible;
+      if (s.status != QpStatus::kSolved && s.status != QpStatus::kSolvedInaccurate) break;
+      z.states.noalias() = w_.condensed.psi * z.solver.solution().x;
+      z.states += w_.free_response;
+      int added = 0;
+      for (int k = 1; k <= K; ++k) {
+        for (int part = 0; part < 2; ++part) {
+          const int r_begin = part == 0 ? 0 : mp, r_end = part == 0 ? mp : block;
+          const Vec3 v = z.states.segment<3>(9 * (k - 1) + (part == 0 ? 0 : 6));
+          int worst = -1;
+          double worst_violation = tol;
+          for (int r = r_begin; r < r_end; ++r) {
+            Eigen::Matrix<double, 1, 3> h;
+            double lo, hi;
+            internal::StageRow(w_, k, r, &h, &lo, &hi);
+            const double hv = h.dot(v);
+            const double violation = std::max(hv - hi, lo - hv) / (1.0 + std::min(std::abs(hi), std::abs(lo)));
+            if (violation > worst_violation) {
+              worst_violation = violation;
+              worst = r;
+            }
+          }
+          if (worst < 0 || z.in_set[(k - 1) * block + worst]) continue;
+          if (z.count == z.capacity) {
+            *fallback = true;
+            return QpOutcome::kFailed;
+          }
+          z.in_set[(k - 1) * block + worst] = 1;
+          z.row_step[z.count] = k;
+          z.row_index[z.count] = worst;
+          ++z.count;
+          ++added;
+        }
+      }
+      if (added == 0) {
+        *cost = s.objective;
+        last_x_ = &z.solver.solution().x;
+        return QpOutcome::kFeasible;
+      }
+    }
+    *fallback = true;
+    return QpOutcome::kFailed;
   }
 
   // Solves the QP for the current w_.lo / w_.hi.
   QpOutcome SolveCurrent(double* cost) {
+    if (lazy_) {
+      bool fallback = false;
+      const QpOutcome out = SolveLazy(cost, &fallback);
+      if (!fallback) {
+        ++r_.qp_solves;
+        if (out == QpOutcome::kInfeasible) ++r_.qp_infeasible;
+        return out;
+      }
+      // Working set full or reduced QP failed: solve the full condensed QP (still exact).
+    }
     internal::WriteStages(w_, *f_, condensed_);
     const QpSummary* summary = nullptr;
     if (active_set_) {
       summary = &f_->active_set.Solve(f_->problem);
+      last_x_ = &f_->active_set.solution().x;
     } else {
       f_->solver.Update(f_->problem);
       summary = &f_->solver.Solve();
+      last_x_ = &f_->solver.solution().x;
     }
     const QpSummary& s = *summary;
     ++r_.qp_solves;
@@ -459,7 +616,7 @@ class Search {
       best_cost_ = cost;
       best_ = t;
       // Same size every time: no reallocation.
-      w_.best_x = active_set_ ? f_->active_set.solution().x : f_->solver.solution().x;
+      w_.best_x = *last_x_;
       for (int k = 0; k <= w_.horizon; ++k) w_.best_stance[k] = w_.lo[k];
     }
     return out;
@@ -571,7 +728,9 @@ class Search {
   int n0_, n_eff_;
   bool condensed_;
   bool active_set_;
+  bool lazy_;
   int earliest_ = 0;  // τ_1 ≥ earliest_
+  const Eigen::VectorXd* last_x_ = nullptr;
   internal::FormulationQp* f_ = nullptr;
   bool found_ = false;
   double best_cost_ = 0.0;
@@ -694,7 +853,7 @@ const MpcResult& MpcSolver::SolveInternal(const ComState& x0, int start_stance, 
   r.start_stance = start_stance;
   r.timings = NoSwitchTiming(options_.lookahead, options_.horizon);
   r.cost = 0.0;
-  r.qp_solves = r.qp_infeasible = r.qp_failed = r.relaxations = r.candidates = 0;
+  r.qp_solves = r.qp_infeasible = r.qp_failed = r.relaxations = r.candidates = r.lazy_rounds = 0;
   std::string why;
   if (!options_.Validate(&why)) {
     r.status = MpcStatus::kInvalidOptions;
@@ -703,6 +862,9 @@ const MpcResult& MpcSolver::SolveInternal(const ComState& x0, int start_stance, 
     return r;
   }
   CheckInputs(x0, start_stance, target, static_cast<int>(stances_.size()));
+  if (backend == QpBackend::kActiveSetLazy && formulation != QpFormulation::kCondensed) {
+    throw std::invalid_argument("backend: active_set_lazy needs the condensed formulation");
+  }
   const int n_eff = EffectiveLookahead(start_stance);
   if (fixed != nullptr) {
     for (int j = n_eff; j < fixed->size; ++j) {
@@ -729,10 +891,15 @@ const MpcResult& MpcSolver::SolveInternal(const ComState& x0, int start_stance, 
     f->solver.Setup(f->problem);
     ++w.setups;
   }
+  if (backend == QpBackend::kActiveSetLazy && !w.lazy) w.lazy = internal::BuildLazy(w, options_, f->problem);
   w.x0 = StackState(x0.c, x0.cd, x0.cdd);
   w.target = target;
   w.free_response.noalias() = w.condensed.phi * w.x0;
   internal::WriteCycle(w, *f, condensed, options_);
+  if (backend == QpBackend::kActiveSetLazy) {
+    w.lazy->problem.q = f->problem.q;  // same size: copied in place
+    w.lazy->problem.r = f->problem.r;
+  }
 
   Search search(w, options_, r, start_stance, n_eff, formulation, backend, earliest_switch);
   Timing t = NoSwitchTiming(options_.lookahead, options_.horizon);

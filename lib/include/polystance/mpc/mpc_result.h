@@ -27,6 +27,9 @@ enum class QpFormulation {
 enum class QpBackend {
   kInteriorPoint,  ///< QpIpmSolver: one Setup per formulation, Update + Solve per QP
   kActiveSet,      ///< QpActiveSetSolver (dense Goldfarb–Idnani): the paper-like baseline
+  /// The same on the condensed QP with constraint generation (MPC-019): solve with a working set
+  /// of stage rows, add the most violated row of each step and block, repeat; exact optimum.
+  kActiveSetLazy,
 };
 
 enum class MpcStatus {
@@ -62,8 +65,8 @@ struct MpcOptions {
 
   /// dt, weights, horizon, lookahead from a scenario's MPC settings; the rest default.
   static MpcOptions FromSettings(const MpcSettings& settings);
-  /// False with the reason when dt ≤ 0, K < 1, N ∉ 0..kMaxLookahead, Wx ≤ 0, Wu ≤ 0, or a
-  /// tolerance is not positive and finite.
+  /// False with the reason when dt ≤ 0, K < 1, N ∉ 0..kMaxLookahead, Wx ≤ 0, Wu ≤ 0, a
+  /// tolerance is not positive and finite, or kActiveSetLazy is asked with the sparse formulation.
   bool Validate(std::string* why) const;
 };
 
@@ -91,6 +94,7 @@ struct MpcResult {
   int qp_infeasible = 0;      ///< of which proved infeasible
   int qp_failed = 0;          ///< of which neither solved nor proved infeasible
   int relaxations = 0;        ///< of which branch-and-bound relaxations (fast only)
+  int lazy_rounds = 0;        ///< reduced QPs solved by kActiveSetLazy (≥ 1 per QP)
   int candidates = 0;         ///< size of the search space (MPC-008 / MPC-011)
   double time_ms = 0.0;       ///< wall time of the search, without building the solver
 
