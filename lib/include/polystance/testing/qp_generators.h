@@ -4,6 +4,7 @@
 /// and the bounds so that (x*, y*, w*) satisfies the KKT conditions with strict complementarity.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -143,6 +144,37 @@ inline KnownSolutionQp MakeKnownSolutionQp(const KnownSolutionOptions& o, std::u
   p.q = -(P * k.x + A.transpose() * k.y + k.w);
   p.r = 0.0;
   return k;
+}
+
+/// An infeasible variant of `problem`: one extra row a_rowᵀx ≥ u_row + margin (the copy of row
+/// `row`, which must have a finite upper bound and at least one entry) contradicting it by
+/// `margin` > 0. Used for infeasible MPC instances in tests and benchmarks.
+inline QpProblem WithContradictingRow(const QpProblem& problem, int row, double margin) {
+  QpProblem p = problem;
+  const int m = p.num_constraints();
+  std::vector<Eigen::Triplet<double>> t;
+  for (int j = 0; j < p.A.outerSize(); ++j)
+    for (QpSparseMatrix::InnerIterator it(p.A, j); it; ++it) {
+      t.emplace_back(it.row(), it.col(), it.value());
+      if (it.row() == row) t.emplace_back(m, it.col(), it.value());
+    }
+  p.A.resize(m + 1, p.num_variables());
+  p.A.setFromTriplets(t.begin(), t.end());
+  p.A.makeCompressed();
+  p.l.conservativeResize(m + 1);
+  p.u.conservativeResize(m + 1);
+  p.l[m] = problem.u[row] + margin;
+  p.u[m] = std::numeric_limits<double>::infinity();
+  p.row_names.clear();
+  return p;
+}
+
+/// First row with at least one entry and a finite upper bound, or -1.
+inline int FirstContradictableRow(const QpProblem& problem) {
+  const QpSparseMatrix at = problem.A.transpose();
+  for (int i = 0; i < problem.num_constraints(); ++i)
+    if (at.col(i).nonZeros() > 0 && std::isfinite(problem.u[i])) return i;
+  return -1;
 }
 
 }  // namespace polystance::testing
