@@ -1,3 +1,8 @@
 polystance_add_test(qp_test
   SOURCES qps_reader_test.cc ipm_solver_test.cc ipm_testset_test.cc infeasibility_test.cc backends_test.cc
   DEPS polystance::qp)
+
+# Own executable: it interposes malloc to count allocations.
+polystance_add_test(qp_allocation_test
+  SOURCES ipm_allocation_test.cc
+  DEPS polystance::qp)
