@@ -25,6 +25,7 @@ struct Row {
   TimingSearch search;
   QpFormulation formulation;
   QpBackend backend;
+  bool incumbent = true;
   double ms = 0.0;
   long qps = 0;
   long infeasible = 0;
@@ -59,7 +60,9 @@ void Run(int horizon, int problems) {
                            {"fast sparse-IPM", TimingSearch::kFast, sparse, ipm},
                            {"mintim cond.-AS-lazy", TimingSearch::kMintim, condensed, lazy},
                            {"exhaustive AS-lazy", TimingSearch::kExhaustive, condensed, lazy},
-                           {"fast cond.-AS-lazy", TimingSearch::kFast, condensed, lazy}};
+                           {"fast cond.-AS-lazy", TimingSearch::kFast, condensed, lazy},
+                           {"B&B-only cond.-AS-lazy", TimingSearch::kFast, condensed, lazy, false},
+                           {"B&B-only sparse-IPM", TimingSearch::kFast, sparse, ipm, false}};
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> d(-1.0, 1.0);
   int solved = 0;
@@ -75,6 +78,7 @@ void Run(int horizon, int problems) {
       solver.SetSearch(row.search);
       solver.SetFormulation(row.formulation);
       solver.SetBackend(row.backend);
+      solver.SetFastIncumbent(row.incumbent);
       solver.Solve(x0, n0, target);  // warm-up: first use builds the formulation (Setup)
       const auto start = std::chrono::steady_clock::now();
       const MpcResult& r = solver.Solve(x0, n0, target);
@@ -91,17 +95,18 @@ void Run(int horizon, int problems) {
       solver.SetSearch(row.search);
       solver.SetFormulation(row.formulation);
       solver.SetBackend(row.backend);
+      solver.SetFastIncumbent(row.incumbent);
       const MpcResult& r = solver.Solve(x0, n0, target);
       row.worst_gap = std::max(row.worst_gap, (r.cost - reference) / (1.0 + reference));
     }
   }
   std::printf("\nK = %d, N = 2, %d problems (%d feasible), 5 stances of 60-74 facets, octahedral G\n", horizon,
               problems, solved);
-  std::printf("%-22s %10s %10s %8s %10s %10s %12s\n", "search", "ms/MPC", "ratio", "QPs", "infeas.", "ms/QP",
+  std::printf("%-24s %10s %10s %8s %10s %10s %12s\n", "search", "ms/MPC", "ratio", "QPs", "infeas.", "ms/QP",
               "cost gap");
   const double base = rows[0].ms;
   for (const Row& row : rows) {
-    std::printf("%-22s %10.3f %10.3f %8.1f %10.1f %10.4f %12.2e\n", row.name, row.ms / problems, row.ms / base,
+    std::printf("%-24s %10.3f %10.3f %8.1f %10.1f %10.4f %12.2e\n", row.name, row.ms / problems, row.ms / base,
                 static_cast<double>(row.qps) / problems, static_cast<double>(row.infeasible) / problems,
                 row.ms / std::max(1L, row.qps), row.worst_gap);
   }

@@ -85,6 +85,7 @@ TEST(MpcQp, MPC_009_MPC_010_MPC_019_SparseAndCondensedAgreeOnEveryCandidate) {
 }
 
 TEST(MpcSearch, MPC_011_MPC_012_MPC_013_SearchesAgreeAndAreChecked) {
+  int total_relaxations = 0, total_pruned_infeasible = 0;
   for (unsigned seed = 1; seed <= 6; ++seed) {
     for (int horizon : {5, 8}) {
       const Case c = SmallCase(horizon, 2, seed);
@@ -105,6 +106,22 @@ TEST(MpcSearch, MPC_011_MPC_012_MPC_013_SearchesAgreeAndAreChecked) {
       const MpcResult fast = solver.Solve(c.x0, c.n0, c.target);
       ExpectChecked(c, fast);
       EXPECT_NEAR(fast.cost, exhaustive.cost, 1e-7 * (1 + exhaustive.cost)) << "seed " << seed << " K " << horizon;
+      EXPECT_LE(fast.qp_solves, exhaustive.qp_solves + fast.relaxations);
+      {
+        // Plain branch and bound (no incumbent from the root): still the exhaustive optimum.
+        MpcOptions plain = c.options;
+        plain.fast_incumbent = false;
+        plain.search = TimingSearch::kFast;
+        plain.formulation = QpFormulation::kCondensed;
+        plain.backend = QpBackend::kActiveSetLazy;
+        MpcSolver bb(c.stances, plain);
+        const MpcResult r = bb.Solve(c.x0, c.n0, c.target);
+        ExpectChecked(c, r);
+        EXPECT_NEAR(r.cost, exhaustive.cost, 1e-7 * (1 + exhaustive.cost)) << "seed " << seed << " K " << horizon;
+        EXPECT_GT(r.relaxations, 1);  // it did branch
+        total_relaxations += r.relaxations;
+        total_pruned_infeasible += r.qp_infeasible;
+      }
       solver.SetBackend(QpBackend::kActiveSet);
       solver.SetFormulation(QpFormulation::kCondensed);
       const MpcResult fast_active = solver.Solve(c.x0, c.n0, c.target);
@@ -130,6 +147,8 @@ TEST(MpcSearch, MPC_011_MPC_012_MPC_013_SearchesAgreeAndAreChecked) {
       EXPECT_LE(mintim.qp_solves, static_cast<int>(MintimSpaceCount(horizon, 2)));
     }
   }
+  EXPECT_GT(total_pruned_infeasible, 0);  // infeasibility proofs pruned families
+  EXPECT_GT(total_relaxations, 12);
 }
 
 TEST(MpcSearch, MPC_013_FastEqualsExhaustiveWithPlanarG) {

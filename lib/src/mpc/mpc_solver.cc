@@ -85,6 +85,7 @@ struct MpcWorkspace {
   Eigen::VectorXd best_x;
   std::vector<int> best_stance;
   Eigen::VectorXd jerks;  // 3K scratch for trajectories
+  Eigen::VectorXd states;  // 9K scratch: states of a relaxation's solution
 };
 
 namespace {
@@ -305,7 +306,7 @@ std::unique_ptr<FormulationQp> BuildCondensed(const MpcWorkspace& w, const MpcOp
 std::unique_ptr<LazyQp> BuildLazy(const MpcWorkspace& w, const MpcOptions& o, const QpProblem& condensed) {
   auto z = std::make_unique<LazyQp>(ActiveSetOptions(o));
   const int K = w.horizon, n = 3 * K, total = K * (w.tables.m_p + w.tables.m_g);
-  z->capacity = std::min(total, 24 * K);
+  z->capacity = std::min(total, 8 * K);
   QpProblem& p = z->problem;
   p.name = "mpc_condensed_lazy";
   p.P = condensed.P;
@@ -463,6 +464,7 @@ MpcSolver::MpcSolver(std::vector<StanceConstraints> stances, const MpcOptions& o
   w.best_stance.assign(w.horizon + 1, 0);
   w.free_response.setZero(9 * w.horizon);
   w.jerks.setZero(3 * w.horizon);
+  w.states.setZero(9 * w.horizon);
   result_.trajectory.reserve(w.horizon + 1);
 }
 
@@ -661,6 +663,40 @@ class Search {
     return true;
   }
 
+  // True when (c, c̈) satisfies the exact constraints of stance s (unit rows, tolerance 1e−9).
+  bool InStance(int s, const Vec3& c, const Vec3& cdd) const {
+    const internal::StageTables& t = w_.tables;
+    for (int i = 0; i < t.p_rows[s].rows(); ++i) {
+      if (t.p_rows[s].row(i).dot(c) > t.p_hi[s][i] + 1e-9) return false;
+    }
+    for (int i = 0; i < t.g_rows[s].rows(); ++i) {
+      const double v = t.g_rows[s].row(i).dot(cdd);
+      if (v > t.g_hi[s][i] + 1e-9 || v < t.g_lo[s][i] - 1e-9) return false;
+    }
+    return true;
+  }
+
+  // Incumbent from the root relaxation (MPC-013): walk k = 1..K and switch to the next stance as
+  // soon as the relaxed c_k, c̈_k satisfy it; then solve that timing exactly.
+  void IncumbentFromRelaxation(Timing& t) {
+    const int K = w_.horizon;
+    if (condensed_) {
+      w_.states.noalias() = w_.condensed.psi * (*last_x_);
+      w_.states += w_.free_response;
+    } else {
+      for (int k = 1; k <= K; ++k) w_.states.segment<9>(9 * (k - 1)) = last_x_->segment<9>(12 * (k - 1) + 3);
+    }
+    int switches = 0;
+    for (int j = 0; j < n_eff_; ++j) t.tau[j] = K;
+    for (int k = 1; k <= K && switches < n_eff_; ++k) {
+      const Vec3 c = w_.states.segment<3>(9 * (k - 1)), cdd = w_.states.segment<3>(9 * (k - 1) + 6);
+      if (k - 1 >= earliest_ || switches > 0) {
+        if (InStance(n0_ + switches + 1, c, cdd)) t.tau[switches++] = k - 1;
+      }
+    }
+    Candidate(t);
+  }
+
   // Branch and bound over products of τ intervals (MPC-013).
   void Fast(Timing& t, std::vector<Node>& stack) {
     const int K = w_.horizon;
@@ -699,6 +735,10 @@ class Search {
       if (out == QpOutcome::kInfeasible) continue;  // the whole family is infeasible
       if (out == QpOutcome::kFeasible) {
         nd.bound = std::max(nd.bound, bound);
+        if (!found_ && !tried_incumbent_ && o_.fast_incumbent) {
+          tried_incumbent_ = true;
+          IncumbentFromRelaxation(t);
+        }
         if (found_ && nd.bound >= best_cost_ - o_.prune_tolerance * (1.0 + std::abs(best_cost_))) continue;
       }
       // Split the widest interval; explore the earlier half first (pushed last).
@@ -730,6 +770,7 @@ class Search {
   bool active_set_;
   bool lazy_;
   int earliest_ = 0;  // τ_1 ≥ earliest_
+  bool tried_incumbent_ = false;
   const Eigen::VectorXd* last_x_ = nullptr;
   internal::FormulationQp* f_ = nullptr;
   bool found_ = false;

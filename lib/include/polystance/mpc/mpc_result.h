@@ -60,6 +60,9 @@ struct MpcOptions {
   double start_tolerance = 1e-7;
   /// Branch and bound prunes a family when its bound ≥ best − prune_tolerance·(1 + |best|).
   double prune_tolerance = 1e-9;
+  /// fast: solve the timing read off the root relaxation first (MPC-013), the incumbent that
+  /// usually proves optimality at once (bound = its cost); false runs plain branch and bound.
+  bool fast_incumbent = true;
   /// QP tolerances handed to the interior point (eps_abs = eps_rel).
   double qp_tolerance = 1e-9;
 

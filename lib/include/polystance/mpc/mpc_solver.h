@@ -52,6 +52,7 @@ class MpcSolver {
   void SetSearch(TimingSearch search) { options_.search = search; }
   void SetFormulation(QpFormulation formulation) { options_.formulation = formulation; }
   void SetBackend(QpBackend backend) { options_.backend = backend; }
+  void SetFastIncumbent(bool on) { options_.fast_incumbent = on; }
 
   const MpcResult& result() const { return result_; }
   const MpcOptions& options() const { return options_; }
