@@ -485,3 +485,37 @@ TEST(Simplex, LP_014_RandomLpsAgreeWithVertexEnumeration) {
 
 }  // namespace
 }  // namespace polystance
+
+namespace polystance {
+namespace {
+
+// Found by fuzz/lp_fuzzer.cc (corpus file regression_denormal_row_scale): a row whose largest
+// entry is subnormal made the power-of-two row scale overflow to +inf and the duals NaN.
+TEST(SimplexRegression, LP_015_SubnormalRowKeepsFiniteDuals) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3, 3);
+  a(0, 0) = 6.54405e-125;
+  a(1, 0) = 3.44216e-319;
+  const Lp p = MakeLp(a, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                      Eigen::Vector3d::Constant(kInf));
+  const auto s = SolveCold(p);
+  ASSERT_EQ(s.status, LpStatus::kOptimal) << s.FullReport();
+  EXPECT_TRUE(s.y.allFinite());
+  EXPECT_TRUE(s.x.allFinite());
+  EXPECT_TRUE(CheckOptimality(p, s.x, s.y).ok(1e-12));
+}
+
+// Found by the fuzzer (regression_tiny_data_certificate): data of magnitude 1e−42 … 1e−312 is
+// infeasible; the certificate's gap is positive although far below the relative threshold.
+TEST(SimplexRegression, LP_015_TinyDataCertificateHasPositiveGap) {
+  Eigen::MatrixXd a(4, 1);
+  a << 1, 1, 5.43231e-312, 1.04103e-42;
+  const Lp p = MakeLp(a, Eigen::Vector4d(1.04103e-42, 1.04103e-42, 1.04103e-42, 8.96837e-44),
+                      Eigen::VectorXd::Constant(1, 1.04103e-42), Eigen::VectorXd::Zero(1),
+                      Eigen::VectorXd::Constant(1, kInf));
+  const auto s = SolveCold(p);
+  ASSERT_EQ(s.status, LpStatus::kInfeasible) << s.FullReport();
+  EXPECT_GT(CheckFarkasCertificate(p, s.farkas).gap, 0.0);
+}
+
+}  // namespace
+}  // namespace polystance

@@ -3,6 +3,7 @@
 /// tolerances. A new Scalar (e.g. an exact rational, issue 4) plugs in by specialising this struct;
 /// an exact type sets every tolerance to zero.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -19,11 +20,13 @@ struct LpScalarTraits<double> {
   static bool IsNan(double x) { return std::isnan(x); }
   static double Abs(double x) { return std::abs(x); }
   static double ToDouble(double x) { return x; }
-  /// Row equilibration factor for a row whose largest |entry| is `row_max`: 2^−round(log2 row_max)
-  /// (1 for a zero row). An exact type may return 1.
+  /// Row equilibration factor for a row whose largest |entry| is `row_max`: 2^−e with
+  /// e = round(log2 row_max) clamped to [−1000, 1000] so the factor stays finite (1 for a zero
+  /// row). An exact type may return 1.
   static double RowScale(double row_max) {
     if (!(row_max > 0.0) || !std::isfinite(row_max)) return 1.0;
-    return std::ldexp(1.0, -static_cast<int>(std::lround(std::log2(row_max))));
+    const long e = std::clamp(std::lround(std::log2(row_max)), -1000L, 1000L);
+    return std::ldexp(1.0, -static_cast<int>(e));
   }
   // Default tolerances, used as the defaults of Simplex<double>::Options (see there for formulas).
   static double PrimalFeasibilityTolerance() { return 1e-9; }

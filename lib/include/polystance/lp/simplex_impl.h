@@ -684,6 +684,18 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     verified = false;
   }
 
+  // Overflow or 0·∞ somewhere (e.g. data spanning more than the double range) must not pass as a
+  // verdict: every reported number is finite.
+  if (status == LpStatus::kOptimal || status == LpStatus::kInfeasible || status == LpStatus::kUnbounded) {
+    bool finite = true;
+    for (Index j = 0; j < total_ && finite; ++j) finite = Traits::IsFinite(x_[j]);
+    for (Index i = 0; i < m_ && finite; ++i)
+      finite = Traits::IsFinite(y_[i]) && (status != LpStatus::kUnbounded || Traits::IsFinite(alpha_[i]));
+    if (!finite) {
+      status = LpStatus::kNumericalFailure;
+      message = "non-finite value in the solution (data beyond double range?)";
+    }
+  }
   // Results (outside the pivot loop; sized once, so a reused Summary allocates nothing).
   s.status = status;
   s.message = message;

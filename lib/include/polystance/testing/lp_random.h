@@ -64,8 +64,11 @@ inline BruteForceResult BruteForceLp(const LpProblem<double>& p, double tol = 1e
     for (int j = 0; j < n; ++j) (pick[j] ? basic : nonbasic).push_back(j);
     Eigen::MatrixXd B(m, m);
     for (int k = 0; k < m; ++k) B.col(k) = p.A.col(basic[k]);
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(B);
-    if (m > 0 && lu.rank() < m) continue;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu;  // an empty matrix may not be factorized
+    if (m > 0) {
+      lu.compute(B);
+      if (lu.rank() < m) continue;
+    }
     const int free_count = static_cast<int>(nonbasic.size());
     for (long mask = 0; mask < (1L << free_count); ++mask) {
       Eigen::VectorXd x(n);

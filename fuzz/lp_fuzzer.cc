@@ -1,0 +1,163 @@
+// Fuzzes Simplex<double> on small LPs decoded from bytes (spec/lp.md LP-015). Sizes are capped
+// (m ≤ 4, n ≤ 7); non-finite input is rejected early (and must be refused by the contract check).
+// Every verdict must carry evidence that checks against the data, a warm re-solve after an
+// objective change must agree with a cold solve, and with all bounds finite the optimum must
+// equal the brute-force vertex enumeration.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "polystance/lp/certificates.h"
+#include "polystance/lp/simplex.h"
+#include "polystance/testing/lp_random.h"
+
+namespace {
+
+using polystance::LpProblem;
+using polystance::LpStatus;
+using Solver = polystance::Simplex<double>;
+
+class Reader {
+ public:
+  Reader(const uint8_t* data, size_t size) : data_(data), size_(size) {}
+  uint8_t Byte() { return pos_ < size_ ? data_[pos_++] : 0; }
+  double Small() { return static_cast<int8_t>(Byte()) / 8.0; }  // multiples of 1/8 in [−16, 16)
+  double Raw() {
+    double v = 0.0;
+    uint8_t bytes[8];
+    for (auto& b : bytes) b = Byte();
+    std::memcpy(&v, bytes, sizeof v);
+    return v;
+  }
+
+ private:
+  const uint8_t* data_;
+  size_t size_, pos_ = 0;
+};
+
+void Require(bool condition) {
+  if (!condition) __builtin_trap();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 3 || size > 4096) return 0;
+  Reader in(data, size);
+  const uint8_t header = in.Byte();
+  const bool raw = header & 0x80;  // raw doubles instead of small multiples of 1/8
+  const int m = header % 5;
+  const int n = 1 + in.Byte() % 7;
+  const uint8_t flags = in.Byte();
+  const double inf = std::numeric_limits<double>::infinity();
+  auto value = [&] { return raw ? in.Raw() : in.Small(); };
+
+  LpProblem<double> p;
+  p.A.resize(m, n);
+  p.b.resize(m);
+  p.c.resize(n);
+  p.lower.resize(n);
+  p.upper.resize(n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) p.A(i, j) = value();
+  for (int i = 0; i < m; ++i) p.b[i] = value();
+  for (int j = 0; j < n; ++j) p.c[j] = value();
+  bool all_finite_bounds = true;
+  for (int j = 0; j < n; ++j) {
+    const uint8_t kind = in.Byte() % 5;
+    const double a = value(), b = value();
+    const double lo = std::min(a, b), hi = std::max(a, b);
+    switch (kind) {
+      case 0: p.lower[j] = 0.0; p.upper[j] = inf; break;
+      case 1: p.lower[j] = lo; p.upper[j] = hi; break;
+      case 2: p.lower[j] = -inf; p.upper[j] = inf; break;
+      case 3: p.lower[j] = -inf; p.upper[j] = hi; break;
+      default: p.lower[j] = p.upper[j] = a; break;
+    }
+    all_finite_bounds = all_finite_bounds && std::isfinite(p.lower[j]) && std::isfinite(p.upper[j]);
+  }
+  // Non-finite data is rejected before any solve: the contract check must refuse it.
+  const bool finite = p.A.allFinite() && p.b.allFinite() && p.c.allFinite() &&
+                      !p.lower.hasNaN() && !p.upper.hasNaN();
+  if (!finite) {
+    bool threw = false;
+    try {
+      Solver().Load(p);
+    } catch (const std::invalid_argument&) {
+      threw = true;
+    }
+    Require(threw);
+    return 0;
+  }
+  // Raw doubles: keep moderate data, zero or 1e−6 ≤ |v| ≤ 1e6 — the evidence tolerances are
+  // relative with an absolute floor of 1, so tinier data would pass or fail them vacuously.
+  if (raw) {
+    auto moderate = [](double v) { return v == 0.0 || !std::isfinite(v) || (std::abs(v) >= 1e-6 && std::abs(v) <= 1e6); };
+    for (int j = 0; j < n; ++j) {
+      if (!moderate(p.c[j]) || !moderate(p.lower[j]) || !moderate(p.upper[j])) return 0;
+      for (int i = 0; i < m; ++i)
+        if (!moderate(p.A(i, j))) return 0;
+    }
+    for (int i = 0; i < m; ++i)
+      if (!moderate(p.b[i])) return 0;
+  }
+
+  Solver::Options options;
+  options.pricing = flags & 1 ? Solver::Pricing::kBland : Solver::Pricing::kDantzig;
+  options.harris_ratio_test = !(flags & 2);
+  options.refactor_interval = 1 + (flags >> 2) % 8;
+  options.max_iterations = 5000;
+  Solver solver(options);
+  solver.Load(p);
+  Solver::Summary s;
+  const LpStatus status = solver.Solve(&s);
+  const double tol = raw ? 1e-6 : 1e-8;
+  switch (status) {
+    case LpStatus::kOptimal:
+      Require(polystance::CheckOptimality(p, s.x, s.y).ok(tol));
+      break;
+    case LpStatus::kInfeasible:
+      Require(polystance::CheckFarkasCertificate(p, s.farkas).valid(1e-12));
+      break;
+    case LpStatus::kUnbounded:
+      Require(polystance::CheckUnboundedRay(p, s.ray).valid(1e-9));
+      Require(polystance::CheckOptimality(p, s.x, Eigen::VectorXd(Eigen::VectorXd::Zero(m))).primal_residual <= tol);
+      Require(polystance::CheckOptimality(p, s.x, Eigen::VectorXd(Eigen::VectorXd::Zero(m))).bound_violation <= tol);
+      break;
+    default:
+      Require(raw);  // small exact data never runs out of iterations or accuracy
+      return 0;
+  }
+  // Brute force on finite boxes with independent rows.
+  if (!raw && all_finite_bounds && m <= n) {
+    if (m == 0 || Eigen::FullPivLU<Eigen::MatrixXd>(p.A).rank() == m) {
+      const auto brute = polystance::testing::BruteForceLp(p);
+      if (brute.objective) {
+        Require(status == LpStatus::kOptimal);
+        Require(std::abs(s.objective - *brute.objective) <= 1e-7 * (1.0 + std::abs(*brute.objective)));
+      } else {
+        Require(status == LpStatus::kInfeasible);
+      }
+    }
+  }
+  // Warm start after an objective change agrees with a cold solve (LP-004).
+  if (status == LpStatus::kOptimal || status == LpStatus::kUnbounded) {
+    Eigen::VectorXd c2 = p.c.reverse();
+    solver.SetObjective(c2);
+    Solver::Summary warm;
+    const LpStatus ws = solver.Solve(&warm);
+    LpProblem<double> q = p;
+    q.c = c2;
+    Solver cold_solver(options);
+    cold_solver.Load(q);
+    Solver::Summary cold;
+    const LpStatus cs = cold_solver.Solve(&cold);
+    if (ws == LpStatus::kOptimal || cs == LpStatus::kOptimal) {
+      Require(ws == cs);
+      Require(std::abs(warm.objective - cold.objective) <= tol * (1.0 + std::abs(cold.objective)) * 10);
+    }
+  }
+  return 0;
+}
