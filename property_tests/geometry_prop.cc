@@ -58,6 +58,34 @@ RC_GTEST_PROP(GeometryProp, GEO_003_GEO_005_GEO_008_HullOfGridPointsIsOrderIndep
   RC_ASSERT(a.MergedFacets().size() == b.MergedFacets().size());
 }
 
+// Nearly degenerate doubles: grid points moved by up to ~100 τ (and some exactly on the grid).
+// Every outcome must be one of the documented ones, and the hull must stay a valid hull of the
+// points it did not fail on.
+RC_GTEST_PROP(GeometryProp, GEO_001_GEO_003_GEO_004_NearDegenerateInsertionsKeepAValidHull, ()) {
+  ConvexHull3<double> hull;
+  RC_ASSERT(hull.Build({{-4, -4, -4}, {4, -4, -4}, {-4, 4, -4}, {-4, -4, 4}}) == HullStatus::kOk);
+  const int n = *rc::gen::inRange(1, 60);
+  const double noise = 100 * hull.tolerance() * *rc::gen::element(0.0, 0.01, 0.1, 1.0);
+  std::vector<Vec3d> accepted;
+  for (int i = 0; i < n; ++i) {
+    Vec3d p = *GenGridPoint(3);
+    const Vec3d jitter{*rc::gen::inRange(-1000, 1001) * 1e-3, *rc::gen::inRange(-1000, 1001) * 1e-3,
+                       *rc::gen::inRange(-1000, 1001) * 1e-3};
+    p = p + noise * jitter;
+    const InsertOutcome o = hull.Insert(p).outcome;
+    RC_ASSERT(o != InsertOutcome::kNotBuilt);
+    if (o != InsertOutcome::kNumericalFailure) accepted.push_back(p);
+  }
+  const double tol = hull.tolerance();
+  for (const auto& f : hull.facets()) {
+    for (const auto& p : accepted) RC_ASSERT(hull.SignedDistance(f, p) <= 10 * tol);
+  }
+  RC_ASSERT(hull.facets().size() == 2 * hull.Vertices().size() - 4);
+  const double vol = hull.Volume();
+  RC_ASSERT(vol > 0.0);
+  RC_ASSERT(std::abs(PolytopeVolume(hull.ToPolytope()) - vol) <= 1e-9 * vol);
+}
+
 RC_GTEST_PROP(GeometryProp, GEO_011_GEO_013_GEO_015_CutPolytopeAgreesWithHullOfItsVertices, ()) {
   OuterPolytope3<double> outer({-4, -4, -4}, {4, 4, 4});
   const int cuts = *rc::gen::inRange(1, 25);

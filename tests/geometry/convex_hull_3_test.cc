@@ -147,6 +147,39 @@ TEST(ConvexHull3, GEO_003_InsertOutsideInsideOnBoundary) {
   EXPECT_NEAR(hull.Volume(), 1.0 + 99.0 / 3.0, 1e-9);
 }
 
+TEST(ConvexHull3, GEO_003_LocateDoesNotInsert) {
+  Hull hull;
+  EXPECT_EQ(hull.Locate({0, 0, 0}), PointLocation::kOutside);  // not built
+  ASSERT_EQ(hull.Build(CubeVertices()), HullStatus::kOk);
+  EXPECT_EQ(hull.Locate({0.5, 0.5, 0.5}), PointLocation::kInside);
+  EXPECT_EQ(hull.Locate({0.5, 0.5, 1.0}), PointLocation::kOnBoundary);
+  EXPECT_EQ(hull.Locate({1.0, 1.0, 1.0}), PointLocation::kOnBoundary);
+  EXPECT_EQ(hull.Locate({0.5, 0.5, 1.1}), PointLocation::kOutside);
+  EXPECT_EQ(hull.facets().size(), 12u);
+  EXPECT_EQ(hull.numerical_failures(), 0);
+  EXPECT_THROW(hull.Locate({std::nan(""), 0, 0}), std::invalid_argument);
+}
+
+TEST(ConvexHull3, GEO_001_LengthScaleSetsTheTolerance) {
+  // A micrometre cube: τ follows its own size by default.
+  std::vector<Vec3d> small;
+  for (const auto& p : CubeVertices(0.0, 1e-6)) small.push_back(p);
+  Hull h;
+  ASSERT_EQ(h.Build(small), HullStatus::kOk);
+  EXPECT_NEAR(h.tolerance(), 1e-10 * std::sqrt(3.0) * 1e-6, 1e-22);
+  EXPECT_EQ(h.Insert({0.5e-6, 0.5e-6, 1e-6 + 1e-15}).outcome, InsertOutcome::kAdded);
+  // With a fixed length scale of 1 the same offset is within τ = 1e−10.
+  HullOptions fixed;
+  fixed.length_scale = 1.0;
+  Hull g(fixed);
+  ASSERT_EQ(g.Build(small), HullStatus::kOk);
+  EXPECT_EQ(g.tolerance(), 1e-10);
+  EXPECT_EQ(g.Insert({0.5e-6, 0.5e-6, 1e-6 + 1e-15}).outcome, InsertOutcome::kOnBoundary);
+  HullOptions bad;
+  bad.length_scale = -1;
+  EXPECT_FALSE(bad.Validate(nullptr));
+}
+
 TEST(ConvexHull3, GEO_008_CoplanarAndCollinearInsertions) {
   Hull hull;
   ASSERT_EQ(hull.Build(CubeVertices()), HullStatus::kOk);
@@ -173,6 +206,59 @@ TEST(ConvexHull3, GEO_008_CoplanarAndCollinearInsertions) {
   Polytope3d poly = hull.ToPolytope();
   EXPECT_NEAR(PolytopeVolume(poly), hull.Volume(), 1e-12);
   for (const auto& face : poly.faces) EXPECT_GE(face.size(), 3u);
+}
+
+// Regression (found by the near-degenerate property): grid points jittered by ~τ. A point just
+// beyond one triangle of a coplanar group, and outside it in the plane, used to get a cone facet
+// folded over the coplanar neighbour — the hull turned inside out (a vertex 2.3 beyond a facet).
+// Thin slivers (near-duplicates, near-collinear triples) had normals tilted by rounding. Fixed by
+// growing the visible set across coplanar folds, long-double normals from the two shortest
+// edges, the interior-point orientation check and the kThinFacetFactor·τ rules.
+TEST(ConvexHull3, GEO_003_GEO_004_CoplanarFoldAndSliverRegression) {
+  const std::vector<Vec3d> pts = {
+      {0.99999999982956622, 2.000000000331168, -0.99999999948177043},
+      {-2.999999999321036, -0.99999999916584437, -2.999999999495627},
+      {1.1708663459165611e-09, -9.1590846704242234e-10, 1.9999999997602842},
+      {1.0000000001995322, -3.0000000006249241, -3.0000000009990471},
+      {-2.999999999046679, 2.0000000001967608, 2.9999999998406515},
+      {1.5380611171211629e-10, -0.99999999913397464, 1.9999999992960946},
+      {-2.999999999595393, -1.999999998823591, 1.999999999965359},
+      {0.9999999988499183, 3.0000000007108336, 3.000000000620767},
+      {-2.999999999321036, 3.0000000005417853, 2.0000000003270113},
+      {1.999999999934875, 0.99999999893028546, -0.99999999870165468},
+      {1.0000000008438552, -2.9999999986587, 1.9999999994554432},
+      {1.9999999998129385, -0.99999999864345779, 1.0000000003311682},
+      {-1.0000000001150082, -2.9999999993473634, 0.99999999930163708},
+      {0.99999999982818055, 1.9999999991436741, 2.5911480081230406e-10},
+      {1.0000000009408501, -1.1958078775455528e-09, -5.4594241454571012e-10},
+      {-1.9999999994388156, -2.0000000002258593, -4.3786244415341219e-10},
+      {2.9999999994235735, -7.6210235533030607e-10, -0.99999999897601155},
+      {7.6210235533030607e-10, 1.9999999994568289, -2.0000000013509998},
+      {2.0000000012290631, -1.073871500692704e-09, -3.0000000013482282},
+      {-0.99999999915891613, -2.0000000003283969, 1.9999999996660607},
+      {-2.0000000009200654, -1.0115176716202243e-09, -0.99999999949562679},
+      {-2.0000000010184458, -1.0000000006540224, 1.0087463903281141e-09},
+      {-1.0000000012872601, 3.0000000002147744, 3.0000000001967608},
+      {-9.9904690580572845e-10, 1.9999999997020872, 2.0000000012484622},
+      {-2.0000000009214509, 1.0000000007108336, 2.9999999999792153},
+      {0.99999999982818055, -2.9999999998351088, 3.0000000005085301},
+      {3.0000000004087641, -1.1085125168440815e-11, -3.9213630283359385e-10},
+      {2.9999999990785491, -3.0000000011182122, -4.5726141319818361e-11},
+      {2.9999999991034905, -1.9999999998475795, 1.0000000008064429},
+      {1.0835709852150897e-09, -1.9999999992226556, 3.00000000034641}};
+  Hull hull;
+  ASSERT_EQ(hull.Build({{-4, -4, -4}, {4, -4, -4}, {-4, 4, -4}, {-4, -4, 4}}), HullStatus::kOk);
+  std::vector<Vec3d> kept;
+  for (const auto& p : pts) {
+    if (hull.Insert(p).outcome != InsertOutcome::kNumericalFailure) kept.push_back(p);
+  }
+  EXPECT_GE(kept.size(), pts.size() - 3);
+  EXPECT_EQ(hull.facets().size(), 2 * hull.Vertices().size() - 4);
+  for (const auto& f : hull.facets()) {
+    for (const auto& p : kept) {
+      EXPECT_LE(hull.SignedDistance(f, p), Hull::kThinFacetFactor * hull.tolerance());
+    }
+  }
 }
 
 TEST(ConvexHull3, GEO_004_RandomPointsMatchBruteForceFacets) {

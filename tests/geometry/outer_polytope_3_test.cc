@@ -124,6 +124,21 @@ TEST(OuterPolytope3, GEO_010_RedundantAndEmptyCuts) {
   EXPECT_EQ(gone.Cut({0, 0, 1}, -1.0).status, CutStatus::kEmpty);
 }
 
+TEST(OuterPolytope3, GEO_001_LengthScaleSetsTheTolerance) {
+  // A box of diagonal ≈ 34.6 gives τ ≈ 3.5e−9: a cut 1e−9 below a vertex is redundant…
+  Outer wide({-10, -10, -10}, {10, 10, 10});
+  EXPECT_EQ(wide.Cut({1, 1, 1}, 30.0 - 1e-9).status, CutStatus::kRedundant);
+  // …unless the caller states the size of the polytope it expects.
+  OuterOptions fine;
+  fine.length_scale = 1e-3;
+  Outer precise({-10, -10, -10}, {10, 10, 10}, fine);
+  EXPECT_EQ(precise.tolerance(), 1e-13);
+  EXPECT_EQ(precise.Cut({1, 1, 1}, 30.0 - 1e-9).status, CutStatus::kCut);
+  OuterOptions bad;
+  bad.length_scale = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(bad.Validate(nullptr));
+}
+
 TEST(OuterPolytope3, GEO_022_ContractViolations) {
   double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(Outer({0, 0, 0}, {1, 0, 1}), std::invalid_argument);

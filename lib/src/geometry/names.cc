@@ -90,12 +90,29 @@ bool OuterOptions::Validate(std::string* why) const {
     if (why) *why = "relative_tolerance must be finite and in [0, 1e-2)";
     return false;
   }
+  if (!(std::isfinite(length_scale) && length_scale >= 0.0)) {
+    if (why) *why = "length_scale must be finite and >= 0";
+    return false;
+  }
   return true;
+}
+
+std::string ToString(PointLocation location) {
+  switch (location) {
+    case PointLocation::kInside: return "inside";
+    case PointLocation::kOnBoundary: return "on_boundary";
+    case PointLocation::kOutside: return "outside";
+  }
+  return "unknown";
 }
 
 bool HullOptions::Validate(std::string* why) const {
   if (!(std::isfinite(relative_tolerance) && relative_tolerance >= 0.0 && relative_tolerance < 1e-2)) {
     if (why) *why = "relative_tolerance must be finite and in [0, 1e-2)";
+    return false;
+  }
+  if (!(std::isfinite(length_scale) && length_scale >= 0.0)) {
+    if (why) *why = "length_scale must be finite and >= 0";
     return false;
   }
   return true;

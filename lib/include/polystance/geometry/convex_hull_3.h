@@ -40,12 +40,23 @@ enum class InsertOutcome {
   kNotBuilt,          ///< the hull has no valid state (status() != kOk)
 };
 
+/// Where a point lies relative to the hull (with the tolerance τ).
+enum class PointLocation {
+  kInside,      ///< s_f < −τ for every facet
+  kOnBoundary,  ///< max_f s_f ∈ [−τ, τ]
+  kOutside,     ///< some s_f > τ
+};
+
 std::string ToString(HullStatus status);
 std::string ToString(InsertOutcome outcome);
+std::string ToString(PointLocation location);
 
 struct HullOptions {
-  /// τ = relative_tolerance · L (L = bounding-box diagonal of the vertices); double only.
+  /// τ = relative_tolerance · L (double only); L = length_scale if > 0, else the diagonal of the
+  /// bounding box of the points (Build input, grown by inserted points).
   double relative_tolerance = 1e-10;
+  /// A fixed length scale for τ (e.g. the size of the expected polytope); 0 = bounding box.
+  double length_scale = 0.0;
   bool Validate(std::string* why) const;
 };
 
@@ -53,6 +64,9 @@ template <class T>
 class ConvexHull3 {
  public:
   using Point = Vec3T<T>;
+
+  /// New facets need every height > kThinFacetFactor·τ (double only); see GEO-003.
+  static constexpr double kThinFacetFactor = 8.0;
 
   struct Facet {
     std::uint64_t id = 0;              ///< unique, increasing in creation order
@@ -87,6 +101,13 @@ class ConvexHull3 {
 
   /// Inserts one point (throws std::invalid_argument naming `point` if non-finite).
   InsertResult Insert(const Point& p);
+
+  /// Classifies p without inserting it (kOutside also when the hull is not built). Throws
+  /// std::invalid_argument naming `point` if non-finite.
+  PointLocation Locate(const Point& p) const;
+
+  /// Insertions that returned kNumericalFailure since the last Build (Build counts its own).
+  int numerical_failures() const { return numerical_failures_; }
 
   HullStatus status() const { return status_; }
   const HullOptions& options() const { return options_; }
@@ -143,6 +164,8 @@ class ConvexHull3 {
   std::vector<Facet> facets_;
   std::uint64_t next_id_ = 0;
   std::int64_t next_source_ = 0;
+  int numerical_failures_ = 0;
+  Point interior_;  // centroid of the initial simplex: strictly inside forever (the hull grows)
   Point box_min_, box_max_;
   // Workspace reused across Insert calls (no allocation in steady state).
   std::vector<T> dist_;
@@ -160,20 +183,41 @@ class ConvexHull3 {
 template <class T>
 bool ConvexHull3<T>::MakePlane(const Point& a, const Point& b, const Point& c, Point* n,
                                T* offset) const {
-  Point cr = Cross(b - a, c - a);
   if constexpr (NumberTraits<T>::kExact) {
+    const Point cr = Cross(b - a, c - a);
     if (cr == Point()) return false;
     *n = cr;
     *offset = Dot(cr, a);
     return true;
   } else {
-    // Height of c over line ab is |cr|/|b−a|; a facet thinner than τ has no reliable normal.
-    double len = std::sqrt(SquaredNorm(cr));
-    double base = std::sqrt(std::max({SquaredNorm(b - a), SquaredNorm(c - a), SquaredNorm(c - b)}));
-    if (!(len > 0.0) || len <= tol_ * base) return false;
-    *n = cr / len;
+    // The normal of a nearly degenerate triangle has an angular error ~u/sin θ (θ its largest
+    // angle), which tilts the plane by that times L at the far vertices. So: cross the two
+    // shortest edges (from the vertex opposite the longest side), in long double, and reject
+    // facets whose smallest height |cr|/(longest side) is ≤ kThinFacetFactor·τ: such a facet's
+    // tilt is set by offsets of the order of τ, which the tolerance ignores elsewhere.
+    using L = long double;
+    const L ax = a.x, ay = a.y, az = a.z, bx = b.x, by = b.y, bz = b.z, cx = c.x, cy = c.y,
+            cz = c.z;
+    const L ab = (bx - ax) * (bx - ax) + (by - ay) * (by - ay) + (bz - az) * (bz - az);
+    const L bc = (cx - bx) * (cx - bx) + (cy - by) * (cy - by) + (cz - bz) * (cz - bz);
+    const L ca = (ax - cx) * (ax - cx) + (ay - cy) * (ay - cy) + (az - cz) * (az - cz);
+    // Origin o and edges (u, w) with u × w = (b − a) × (c − a) (cyclic order kept).
+    L ox = ax, oy = ay, oz = az, ux = bx, uy = by, uz = bz, wx = cx, wy = cy, wz = cz;
+    if (ab >= bc && ab >= ca) {  // opposite c: (a − c) × (b − c)
+      ox = cx, oy = cy, oz = cz, ux = ax, uy = ay, uz = az, wx = bx, wy = by, wz = bz;
+    } else if (ca >= bc) {  // opposite b: (c − b) × (a − b)
+      ox = bx, oy = by, oz = bz, ux = cx, uy = cy, uz = cz, wx = ax, wy = ay, wz = az;
+    }
+    ux -= ox, uy -= oy, uz -= oz, wx -= ox, wy -= oy, wz -= oz;
+    const L nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+    const L len = std::sqrt(nx * nx + ny * ny + nz * nz);
+    const L base = std::sqrt(std::max({ab, bc, ca}));
+    if (!(len > 0) || len <= static_cast<L>(kThinFacetFactor * tol_) * base) return false;
+    const L ux1 = nx / len, uy1 = ny / len, uz1 = nz / len;
     // The centroid makes the offset symmetric in the three vertices.
-    *offset = Dot(*n, a + b + c) / 3.0;
+    const L off = (ux1 * (ax + bx + cx) + uy1 * (ay + by + cy) + uz1 * (az + bz + cz)) / 3;
+    *n = Point(static_cast<double>(ux1), static_cast<double>(uy1), static_cast<double>(uz1));
+    *offset = static_cast<double>(off);
     return true;
   }
 }
@@ -184,7 +228,9 @@ void ConvexHull3<T>::UpdateTolerance() {
     tol_ = T(0);
   } else {
     Point d = box_max_ - box_min_;
-    tol_ = NumberTraits<T>::Tolerance(options_.relative_tolerance, std::sqrt(SquaredNorm(d)));
+    const double length = options_.length_scale > 0.0 ? options_.length_scale
+                                                       : std::sqrt(SquaredNorm(d));
+    tol_ = NumberTraits<T>::Tolerance(options_.relative_tolerance, length);
   }
 }
 
@@ -213,6 +259,7 @@ HullStatus ConvexHull3<T>::Build(const std::vector<Point>& points) {
   horizon_at_.clear();
   facets_.clear();
   next_id_ = 0;
+  numerical_failures_ = 0;
   next_source_ = static_cast<std::int64_t>(points.size());
   std::string why;
   if (!options_.Validate(&why)) return status_ = HullStatus::kInvalidOptions;
@@ -285,6 +332,7 @@ HullStatus ConvexHull3<T>::Build(const std::vector<Point>& points) {
       }
     }
   }
+  interior_ = (points_[0] + points_[1] + points_[2] + points_[3]) / T(4);
   status_ = HullStatus::kOk;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i == idx[0] || i == idx[1] || i == idx[2] || i == idx[3]) continue;
@@ -319,49 +367,135 @@ typename ConvexHull3<T>::InsertResult ConvexHull3<T>::Insert(const Point& p) {
     result.outcome = on ? InsertOutcome::kOnBoundary : InsertOutcome::kInside;
     return result;
   }
-  // Horizon: edges of visible facets whose neighbour stays.
-  horizon_.clear();
-  for (int f = 0; f < nf; ++f) {
-    if (!visible_[f]) continue;
-    for (int e = 0; e < 3; ++e) {
-      int g = facets_[f].neighbors[e];
-      if (visible_[g]) continue;
-      HorizonEdge h{facets_[f].vertices[e], facets_[f].vertices[(e + 1) % 3], g, -1};
-      for (int k = 0; k < 3; ++k) {
-        if (facets_[g].neighbors[k] == f && facets_[g].vertices[k] == h.b) h.outside_edge = k;
+  if constexpr (!NumberTraits<T>::kExact) {
+    // Within kThinFacetFactor·τ of a vertex of a visible facet: a near-duplicate, on the boundary
+    // for this tolerance (its cone would consist of slivers with unreliable normals).
+    const double near = kThinFacetFactor * tol_;
+    for (int f = 0; f < nf; ++f) {
+      if (!visible_[f]) continue;
+      for (int v : facets_[f].vertices) {
+        if (SquaredNorm(points_[v] - p) <= near * near) {
+          result.outcome = InsertOutcome::kOnBoundary;
+          return result;
+        }
       }
-      horizon_.push_back(h);
     }
   }
-  // The horizon must be one simple cycle (the visible region a disc); else leave all unchanged.
-  bool simple = !horizon_.empty();
-  for (std::size_t k = 0; k < horizon_.size() && simple; ++k) {
-    if (horizon_[k].outside_edge < 0 || horizon_at_[horizon_[k].a] != -1) simple = false;
-    horizon_at_[horizon_[k].a] = static_cast<int>(k);
-  }
-  cycle_.clear();
-  if (simple) {
-    int k = 0;
-    do {
-      cycle_.push_back(k);
-      int next = horizon_at_[horizon_[k].b];
-      if (next < 0) {
-        simple = false;
-        break;
-      }
-      k = next;
-    } while (k != 0 && cycle_.size() <= horizon_.size());
-    if (cycle_.size() != horizon_.size()) simple = false;
-  }
-  for (const HorizonEdge& h : horizon_) horizon_at_[h.a] = -1;
+  // Grow the visible set until the cone of new facets is locally convex. A facet g across a
+  // horizon edge (a, b) with p within τ of its plane (coplanar, so not visible) must join the
+  // visible set when the new facet (a, b, p) would fold over it — g's apex above (a, b, p) by
+  // more than τ, or (a, b, p) too thin to have a plane (p on the line ab). In exact arithmetic
+  // neither happens; with rounding, skipping this turns the hull inside out.
   result.outcome = InsertOutcome::kNumericalFailure;
-  if (!simple) return result;
-  // Planes of the cone of new facets (a, b, p), computed before anything is modified.
-  new_facets_.resize(cycle_.size());
-  for (std::size_t k = 0; k < cycle_.size(); ++k) {
-    const HorizonEdge& h = horizon_[cycle_[k]];
-    Facet& f = new_facets_[k];
-    if (!MakePlane(points_[h.a], points_[h.b], p, &f.normal, &f.offset)) return result;
+  for (int round = 0;; ++round) {
+    if (round > nf) {
+      ++numerical_failures_;
+      return result;
+    }
+    // Horizon: edges of visible facets whose neighbour stays.
+    horizon_.clear();
+    for (int f = 0; f < nf; ++f) {
+      if (!visible_[f]) continue;
+      for (int e = 0; e < 3; ++e) {
+        int g = facets_[f].neighbors[e];
+        if (visible_[g]) continue;
+        HorizonEdge h{facets_[f].vertices[e], facets_[f].vertices[(e + 1) % 3], g, -1};
+        for (int k = 0; k < 3; ++k) {
+          if (facets_[g].neighbors[k] == f && facets_[g].vertices[k] == h.b) h.outside_edge = k;
+        }
+        horizon_.push_back(h);
+      }
+    }
+    // The horizon must be one simple cycle (the visible region a disc); else leave all unchanged.
+    bool simple = !horizon_.empty();
+    for (std::size_t k = 0; k < horizon_.size() && simple; ++k) {
+      if (horizon_[k].outside_edge < 0 || horizon_at_[horizon_[k].a] != -1) simple = false;
+      horizon_at_[horizon_[k].a] = static_cast<int>(k);
+    }
+    cycle_.clear();
+    if (simple) {
+      int k = 0;
+      do {
+        cycle_.push_back(k);
+        int next = horizon_at_[horizon_[k].b];
+        if (next < 0) {
+          simple = false;
+          break;
+        }
+        k = next;
+      } while (k != 0 && cycle_.size() <= horizon_.size());
+      if (cycle_.size() != horizon_.size()) simple = false;
+    }
+    for (const HorizonEdge& h : horizon_) horizon_at_[h.a] = -1;
+    if (!simple) {
+      ++numerical_failures_;
+      return result;
+    }
+    // Planes of the cone of new facets (a, b, p), computed before anything is modified.
+    new_facets_.resize(cycle_.size());
+    bool grew = false;
+    for (std::size_t k = 0; k < cycle_.size(); ++k) {
+      const HorizonEdge& h = horizon_[cycle_[k]];
+      Facet& f = new_facets_[k];
+      const Facet& g = facets_[h.outside_facet];
+      const Point& a = points_[h.a];
+      const Point& c = points_[g.vertices[(h.outside_edge + 2) % 3]];
+      const bool made = MakePlane(a, points_[h.b], p, &f.normal, &f.offset);
+      // Also: the new facet must have the interior point strictly below it (a flipped facet
+      // has it above).
+      bool folds = !made || tol_ < SignedDistance(f, c) || !(SignedDistance(f, interior_) < -tol_);
+      if (!folds && !(dist_[h.outside_facet] < -tol_)) {
+        // p coplanar with g: the new facet continues g across ab only if c and p lie on opposite
+        // sides of ab. W_x = |u|²(x−a) − ((x−a)·u) u is x−a made orthogonal to u = b − a.
+        const Point u = points_[h.b] - a;
+        const T uu = SquaredNorm(u);
+        const Point wc = uu * (c - a) - Dot(c - a, u) * u;
+        const Point wp = uu * (p - a) - Dot(p - a, u) * u;
+        folds = T(0) < Dot(wc, wp);
+      }
+      if (!folds) continue;
+      if (dist_[h.outside_facet] < -tol_) {  // g is clearly not visible: no consistent repair
+        if constexpr (!NumberTraits<T>::kExact) {
+          // p within kThinFacetFactor·τ of the hull edge ab: on the boundary for this tolerance.
+          const Point u = points_[h.b] - a;
+          const double t = std::clamp(Dot(p - a, u) / SquaredNorm(u), 0.0, 1.0);
+          if (std::sqrt(SquaredNorm(p - (a + t * u))) <= kThinFacetFactor * tol_) {
+            result.outcome = InsertOutcome::kOnBoundary;
+            return result;
+          }
+        }
+        ++numerical_failures_;
+        return result;
+      }
+      if (!visible_[h.outside_facet]) {
+        visible_[h.outside_facet] = 1;
+        ++num_visible;
+      }
+      grew = true;
+    }
+    // Convexity across the cone's own edges (b_k, p): the far vertex of each neighbour must be
+    // below the plane. A reflex edge means the horizon vertex b_k should not be on the horizon:
+    // one of the two facets beyond it must be visible too (the one p is closer to seeing).
+    const int hn = static_cast<int>(cycle_.size());
+    for (int k = 0; k < hn && !grew; ++k) {
+      const int k1 = (k + 1) % hn;
+      const HorizonEdge& h0 = horizon_[cycle_[k]];
+      const HorizonEdge& h1 = horizon_[cycle_[k1]];
+      if (!(tol_ < SignedDistance(new_facets_[k], points_[h1.b])) &&
+          !(tol_ < SignedDistance(new_facets_[k1], points_[h0.a]))) {
+        continue;
+      }
+      const int g = dist_[h0.outside_facet] < dist_[h1.outside_facet] ? h1.outside_facet
+                                                                       : h0.outside_facet;
+      if (dist_[g] < -tol_ || visible_[g]) {
+        ++numerical_failures_;
+        return result;
+      }
+      visible_[g] = 1;
+      ++num_visible;
+      grew = true;
+    }
+    if (!grew) break;
   }
   // Commit.
   AcceptPoint(p, source);
@@ -392,6 +526,19 @@ typename ConvexHull3<T>::InsertResult ConvexHull3<T>::Insert(const Point& p) {
   result.facets_removed = num_visible;
   result.facets_added = hn;
   return result;
+}
+
+template <class T>
+PointLocation ConvexHull3<T>::Locate(const Point& p) const {
+  if (!AllFinite(p)) throw std::invalid_argument("point is not finite");
+  if (status_ != HullStatus::kOk) return PointLocation::kOutside;
+  bool on = false;
+  for (const Facet& f : facets_) {
+    const T s = SignedDistance(f, p);
+    if (tol_ < s) return PointLocation::kOutside;
+    if (!(s < -tol_)) on = true;
+  }
+  return on ? PointLocation::kOnBoundary : PointLocation::kInside;
 }
 
 template <class T>

@@ -32,8 +32,11 @@ enum class CutStatus {
 std::string ToString(CutStatus status);
 
 struct OuterOptions {
-  /// τ = relative_tolerance · L (L = diagonal of the initial box); double only.
+  /// τ = relative_tolerance · L (double only); L = length_scale if > 0, else the diagonal of the
+  /// initial box.
   double relative_tolerance = 1e-10;
+  /// A fixed length scale for τ, for a box much larger than the polytope it will hold; 0 = box.
+  double length_scale = 0.0;
   bool Validate(std::string* why) const;
 };
 
@@ -115,8 +118,9 @@ OuterPolytope3<T>::OuterPolytope3(const Point& box_min, const Point& box_max,
   if constexpr (NumberTraits<T>::kExact) {
     tol_ = T(0);
   } else {
-    tol_ = NumberTraits<T>::Tolerance(options_.relative_tolerance,
-                                      std::sqrt(SquaredNorm(box_max - box_min)));
+    const double length = options_.length_scale > 0.0 ? options_.length_scale
+                                                       : std::sqrt(SquaredNorm(box_max - box_min));
+    tol_ = NumberTraits<T>::Tolerance(options_.relative_tolerance, length);
   }
   for (int face = 0; face < 6; ++face) {
     const int axis = face / 2;
