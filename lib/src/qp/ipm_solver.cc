@@ -411,6 +411,58 @@ class Iteration {
     return PrimalCertificateInto(p, w.cert_y, w.cert_w, o_.eps_primal_infeasible, w.cert_pd);
   }
 
+  // QP-003 residuals of the unscaled point (ux, uy, uw) from the scaled products of Residuals():
+  // Ax = Ẽ⁻¹Ãx̃, Px = P̃x̃/(c·D), Aᵀy = Ãᵀỹ/(c·D), q = q̃/(c·D) — the same numbers without
+  // three more products per iteration. Solve re-checks the final point on the original data.
+  QpResiduals UnscaledResiduals() {
+    IpmWorkspace& w = w_;
+    const QpProblem& p = w.original;
+    const double c = w.cost_scale;
+    QpResiduals r;
+    double ax_norm = 0.0;
+    for (int i = 0; i < w.m; ++i) {
+      const double axi = w.ax[i] / w.ey_scale[i];
+      ax_norm = std::max(ax_norm, std::abs(axi));
+      r.primal = std::max(r.primal, std::abs(axi - std::min(std::max(axi, p.l[i]), p.u[i])));
+    }
+    double x_norm = 0.0, px_norm = 0.0, q_norm = 0.0, aty_norm = 0.0, w_norm = 0.0, xpx = 0.0, qx = 0.0;
+    for (int j = 0; j < w.n; ++j) {
+      const double xj = w.ux[j];
+      x_norm = std::max(x_norm, std::abs(xj));
+      r.primal = std::max(r.primal, std::abs(xj - std::min(std::max(xj, p.lb[j]), p.ub[j])));
+      const double f = 1.0 / (c * w.dx_scale[j]);
+      const double pxj = w.px[j] * f, atyj = w.aty[j] * f;
+      px_norm = std::max(px_norm, std::abs(pxj));
+      q_norm = std::max(q_norm, std::abs(p.q[j]));
+      aty_norm = std::max(aty_norm, std::abs(atyj));
+      w_norm = std::max(w_norm, std::abs(w.uw[j]));
+      r.dual = std::max(r.dual, std::abs(pxj + p.q[j] + atyj + w.uw[j]));
+      xpx += xj * pxj;
+      qx += p.q[j] * xj;
+    }
+    r.primal_scale = std::max(ax_norm, x_norm);
+    r.dual_scale = std::max({px_norm, q_norm, aty_norm, w_norm});
+    const double sy = SupportFunction(p.l, p.u, w.uy);
+    const double sw = SupportFunction(p.lb, p.ub, w.uw);
+    r.sign_consistent = std::isfinite(sy) && std::isfinite(sw);
+    r.gap = r.sign_consistent ? std::abs(xpx + qx + sy + sw) : INFINITY;
+    r.gap_scale = r.sign_consistent ? std::max({std::abs(xpx), std::abs(qx), std::abs(sy), std::abs(sw)}) : 0.0;
+    r.objective = 0.5 * xpx + qx + p.r;
+    return r;
+  }
+
+  // Cheap necessary condition for a dual ray from the scaled product P̃ṽ (already computed):
+  // ‖P d‖∞ ≤ ε|qᵀd| with d = D ṽ, checked before the full test.
+  bool DualRayPossible(const Eigen::VectorXd& v, const Eigen::VectorXd& pv) {
+    IpmWorkspace& w = w_;
+    double qd = 0.0, pd = 0.0;
+    for (int j = 0; j < w.n; ++j) {
+      qd += w.original.q[j] * w.dx_scale[j] * v[j];
+      pd = std::max(pd, std::abs(pv[j] / (w.cost_scale * w.dx_scale[j])));
+    }
+    return qd < 0.0 && pd <= o_.eps_dual_infeasible * -qd * 1.0000001;
+  }
+
   bool DualCertificate(const Eigen::VectorXd& v) {
     IpmWorkspace& w = w_;
     for (int j = 0; j < w.n; ++j) w.cert_d[j] = w.dx_scale[j] * v[j];
@@ -590,7 +642,7 @@ const QpSummary& QpIpmSolver::Solve(const QpSolution* warm_start) {
   for (;; ++iteration) {
     const double mu = it.Residuals();
     it.Unscale();
-    const QpResiduals r = internal::ResidualsInto(w.original, w.p_upper, w.ux, w.uy, w.uw, w.uax, w.upx, w.uaty);
+    const QpResiduals r = it.UnscaledResiduals();
     if (o.verbose)
       std::fprintf(stderr, "ipm %3d  obj %+.10e  pri %.2e  dua %.2e  gap %.2e  mu %.2e\n", iteration, r.objective,
                    r.primal, r.dual, r.gap, mu);
@@ -604,7 +656,7 @@ const QpSummary& QpIpmSolver::Solve(const QpSolution* warm_start) {
       message = "Farkas certificate from the multipliers";
       break;
     }
-    if (iteration > 0 && it.DualCertificate(w.x)) {
+    if (iteration > 0 && it.DualRayPossible(w.x, w.px) && it.DualCertificate(w.x)) {
       status = QpStatus::kDualInfeasible;
       message = "unbounded ray from the iterate";
       break;
@@ -652,7 +704,7 @@ const QpSummary& QpIpmSolver::Solve(const QpSolution* warm_start) {
       message = "Farkas certificate from the Newton direction";
       break;
     }
-    if (it.DualCertificate(w.dx)) {
+    if (it.DualRayPossible(w.dx, w.kv_x) && it.DualCertificate(w.dx)) {
       status = QpStatus::kDualInfeasible;
       message = "unbounded ray from the Newton direction";
       break;
