@@ -6,3 +6,11 @@ polystance_add_test(qp_test
 polystance_add_test(qp_allocation_test
   SOURCES ipm_allocation_test.cc
   DEPS polystance::qp)
+
+# CGAL's exact QP solver as the oracle; CGAL stays in this one translation unit.
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  polystance_add_test(qp_cgal_test
+    SOURCES cgal_oracle_test.cc
+    DEPS polystance::qp CGAL::CGAL)
+endif()

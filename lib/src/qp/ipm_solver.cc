@@ -25,6 +25,7 @@ struct IpmWorkspace {
   QpProblem original;        // unscaled data (P as given), for the reported residuals
   QpSparseMatrix p_upper;    // unscaled upper triangle
   double a_norm = 0.0;
+  double bound_scale = 0.0;  // max finite |l|, |u|, |lb|, |ub|: the data scale of "nearly feasible"
   // Scaled data: x = Dx·x̃, rows scaled by Ey, cost by c.
   QpSparseMatrix ps, as;
   Eigen::VectorXd qs, ls, us, lbs, ubs, dx_scale, ey_scale;
@@ -126,6 +127,10 @@ void Scale(IpmWorkspace& w, int iterations) {
 
 void ScaleBounds(IpmWorkspace& w) {
   const QpProblem& p = w.original;
+  w.bound_scale = 0.0;
+  for (const Eigen::VectorXd* v : {&p.l, &p.u, &p.lb, &p.ub})
+    for (long i = 0; i < v->size(); ++i)
+      if (std::isfinite((*v)[i])) w.bound_scale = std::max(w.bound_scale, std::abs((*v)[i]));
   w.ls = w.ey_scale.cwiseProduct(p.l);
   w.us = w.ey_scale.cwiseProduct(p.u);
   w.lbs = p.lb.cwiseQuotient(w.dx_scale);
@@ -656,7 +661,10 @@ const QpSummary& QpIpmSolver::Solve(const QpSolution* warm_start) {
       message = "Farkas certificate from the multipliers";
       break;
     }
-    if (iteration > 0 && it.DualRayPossible(w.x, w.px) && it.DualCertificate(w.x)) {
+    // Unboundedness presumes a feasible point: rays are only tested from a nearly primal-feasible
+    // iterate, so a problem that is primal and dual infeasible reports primal_infeasible.
+    const bool nearly_feasible = r.primal <= o.eps_inaccurate * (1.0 + w.bound_scale);
+    if (iteration > 0 && nearly_feasible && it.DualRayPossible(w.x, w.px) && it.DualCertificate(w.x)) {
       status = QpStatus::kDualInfeasible;
       message = "unbounded ray from the iterate";
       break;
@@ -704,7 +712,7 @@ const QpSummary& QpIpmSolver::Solve(const QpSolution* warm_start) {
       message = "Farkas certificate from the Newton direction";
       break;
     }
-    if (it.DualRayPossible(w.dx, w.kv_x) && it.DualCertificate(w.dx)) {
+    if (nearly_feasible && it.DualRayPossible(w.dx, w.kv_x) && it.DualCertificate(w.dx)) {
       status = QpStatus::kDualInfeasible;
       message = "unbounded ray from the Newton direction";
       break;
