@@ -48,6 +48,14 @@ std::optional<Scenario> LoadScenarioArgument(const std::string& argument) {
   return result.scenario;
 }
 
+std::optional<std::size_t> StanceArgument(const Scenario& scenario, const std::string& name) {
+  if (auto index = scenario.FindStance(name)) return index;
+  std::string known;
+  for (const Stance& s : scenario.stances) known += (known.empty() ? "" : ", ") + s.name;
+  std::cerr << "--stance: no stance called '" << name << "' (stances: " << known << ")\n";
+  return std::nullopt;
+}
+
 void PrintJson(const nlohmann::json& document) { std::cout << document.dump(2) << "\n"; }
 
 }  // namespace polystance::cli

@@ -39,6 +39,10 @@ void AddFormatOption(CLI::App& app, Format& format);
 /// line per problem to stderr and returns nullopt (the caller exits with kExitUsage).
 std::optional<Scenario> LoadScenarioArgument(const std::string& argument);
 
+/// The index of stance `name` in `scenario`; otherwise prints `--stance: no stance called …` with
+/// the known names on stderr and returns nullopt (the caller exits with kExitUsage).
+std::optional<std::size_t> StanceArgument(const Scenario& scenario, const std::string& name);
+
 /// Prints `document` to stdout, pretty, with a trailing newline.
 void PrintJson(const nlohmann::json& document);
 

@@ -129,4 +129,36 @@ TEST(Cli, CLI_004_SamplesListAndPrint) {
   EXPECT_EQ(Polystance("samples nope").status, 2);
 }
 
+TEST(Cli, CLI_005_PolyhedronJsonMeshAndErrors) {
+  const auto mesh = std::filesystem::temp_directory_path() / ("polystance_mesh_" + std::to_string(::getpid()) + ".off");
+  const CliRun run = Polystance("polyhedron sample:flat_square --stance square --precision 0 --mesh " + mesh.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out["status"], "ok");
+  EXPECT_EQ(out["stance"], "square");
+  EXPECT_EQ(out["method"], "projection");
+  EXPECT_EQ(out["inner"]["vertices"].size(), 8u);
+  EXPECT_NEAR(out["inner"]["volume"].get<double>(), 0.017415, 1e-5);
+  EXPECT_EQ(out["inner"]["halfspaces"][0].size(), 4u);
+  EXPECT_EQ(out["inner"]["box_halfspaces"].size(), 2u);  // the z bounds of the box
+  EXPECT_GE(out["lp_solves"].get<int>(), 6);
+  EXPECT_EQ(ReadAll(mesh).rfind("OFF", 0), 0u);
+  std::filesystem::remove(mesh);
+  const CliRun all = Polystance("polyhedron sample:ridge --precision 1e-2");
+  ASSERT_EQ(all.status, 0) << all.err;
+  EXPECT_EQ(nlohmann::json::parse(all.out)["polyhedra"].size(), 9u);
+  const CliRun text = Polystance("polyhedron sample:wall_push --stance push --format text");
+  EXPECT_EQ(text.status, 0);
+  EXPECT_NE(text.out.find("stance push: ok"), std::string::npos) << text.out;
+  const CliRun bad_stance = Polystance("polyhedron sample:ridge --stance nope");
+  EXPECT_EQ(bad_stance.status, 2);
+  EXPECT_NE(bad_stance.err.find("--stance: no stance called 'nope'"), std::string::npos);
+  EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --method cwc").status, 2);
+  EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --arithmetic exact").status, 2);
+  EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --mesh out.stl").status, 2);
+  const CliRun negative = Polystance("polyhedron sample:ridge --stance start --precision -1");
+  EXPECT_EQ(negative.status, 2);
+  EXPECT_NE(negative.err.find("precision"), std::string::npos);
+}
+
 }  // namespace

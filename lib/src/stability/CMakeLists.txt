@@ -1,1 +1,2 @@
-polystance_add_module(stability SOURCES robust_model.cc robust_lp.cc DEPS polystance::core polystance::lp)
+polystance_add_module(stability SOURCES robust_model.cc robust_lp.cc robust_polyhedron.cc
+  DEPS polystance::core polystance::lp polystance::geometry)

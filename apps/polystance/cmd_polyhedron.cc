@@ -1,0 +1,127 @@
+// `polystance polyhedron SCENARIO [--stance NAME] [--precision EPS] [--max-iterations N]
+// [--method projection] [--arithmetic double] [--measure support-gap|uncertainty-volume]
+// [--mesh FILE.off|.ply|.obj]` (DESIGN.md §8, spec/cli.md CLI-005): the robust CoM polyhedron of
+// a stance (all stances when --stance is omitted), inner and outer approximations.
+#include <iostream>
+#include <memory>
+
+#include "cli_common.h"
+#include "polystance/geometry/mesh_io.h"
+#include "polystance/stability/robust_polyhedron.h"
+
+namespace polystance::cli {
+namespace {
+
+struct PolyhedronOptions {
+  std::string scenario;
+  std::string stance;
+  std::string method = "projection";
+  std::string arithmetic = "double";
+  std::string measure = "support-gap";
+  std::string mesh;
+  double precision = ProjectionOptions{}.precision;
+  int max_iterations = ProjectionOptions{}.max_iterations;
+  Format format = Format::kJson;
+};
+
+nlohmann::json PolytopeJson(const geometry::Polytope3d& p, double volume) {
+  nlohmann::json vertices = nlohmann::json::array(), halfspaces = nlohmann::json::array(),
+                 from_box = nlohmann::json::array();
+  for (const auto& v : p.vertices) vertices.push_back({v.x, v.y, v.z});
+  for (std::size_t k = 0; k < p.halfspaces.size(); ++k) {
+    const auto& h = p.halfspaces[k];
+    halfspaces.push_back({h.normal.x, h.normal.y, h.normal.z, h.offset});
+    if (h.origin == geometry::HalfspaceOrigin::kBox) from_box.push_back(k);
+  }
+  return {{"vertices", vertices}, {"faces", p.faces}, {"halfspaces", halfspaces}, {"box_halfspaces", from_box},
+          {"volume", volume}};
+}
+
+nlohmann::json ResultJson(const RobustPolyhedron& r, const PolyhedronOptions& o) {
+  const auto& p = r.projection;
+  return {{"status", ToString(p.status)},
+          {"message", p.message},
+          {"stance", r.stance},
+          {"method", o.method},
+          {"arithmetic", o.arithmetic},
+          {"iterations", p.iterations},
+          {"lp_solves", p.support_queries},
+          {"lp_iterations", r.lp_iterations},
+          {"time_ms", r.time_ms},
+          {"inner", PolytopeJson(p.inner, p.inner_volume)},
+          {"outer", PolytopeJson(p.outer, p.outer_volume)},
+          {"gap", {{"volume", p.gap_volume}, {"hausdorff", r.hausdorff}}},
+          {"affine_dimension", p.affine_dimension}};
+}
+
+int RunPolyhedron(const PolyhedronOptions& o) {
+  if (o.method != "projection") {
+    std::cerr << "--method: '" << o.method << "' is not available in this build (available: projection)\n";
+    return kExitUsage;
+  }
+  if (o.arithmetic != "double") {
+    std::cerr << "--arithmetic: '" << o.arithmetic << "' is not available in this build (available: double)\n";
+    return kExitUsage;
+  }
+  auto scenario = LoadScenarioArgument(o.scenario);
+  if (!scenario) return kExitUsage;
+  std::vector<std::size_t> stances;
+  if (o.stance.empty()) {
+    for (std::size_t i = 0; i < scenario->stances.size(); ++i) stances.push_back(i);
+  } else if (auto index = StanceArgument(*scenario, o.stance)) {
+    stances.push_back(*index);
+  } else {
+    return kExitUsage;
+  }
+  if (!o.mesh.empty() && !geometry::MeshFormatFromPath(o.mesh)) {
+    std::cerr << "--mesh: '" << o.mesh << "' must end in .off, .ply or .obj\n";
+    return kExitUsage;
+  }
+  if (!o.mesh.empty() && stances.size() != 1) {
+    std::cerr << "--mesh: needs a single --stance\n";
+    return kExitUsage;
+  }
+  RobustPolyhedronOptions options;
+  options.projection.precision = o.precision;
+  options.projection.max_iterations = o.max_iterations;
+  options.projection.measure = o.measure == "uncertainty-volume" ? GapMeasure::kUncertaintyVolume : GapMeasure::kSupportGap;
+  std::string why;
+  if (!options.Validate(&why)) {
+    std::cerr << "--" << why << "\n";
+    return kExitUsage;
+  }
+  nlohmann::json all = nlohmann::json::array();
+  for (std::size_t index : stances) {
+    const RobustPolyhedron r = ComputeRobustPolyhedron(*scenario, index, options);
+    if (o.format == Format::kText) std::cout << r.BriefReport() << "\n";
+    all.push_back(ResultJson(r, o));
+    if (!o.mesh.empty()) {
+      if (r.projection.inner.empty()) {
+        std::cerr << "--mesh: no inner polyhedron to write (status " << ToString(r.status()) << ")\n";
+      } else if (!geometry::WriteMeshFile(o.mesh, r.projection.inner, &why)) {
+        std::cerr << "--mesh: " << why << "\n";
+        return kExitUsage;
+      }
+    }
+  }
+  if (o.format == Format::kJson) PrintJson(stances.size() == 1 ? all[0] : nlohmann::json{{"scenario", scenario->name}, {"polyhedra", all}});
+  return kExitOk;
+}
+
+const bool kRegistered = RegisterCommand({"polyhedron", "Robust CoM polyhedron of a stance (inner and outer approximations)", [](CLI::App& app) {
+  auto o = std::make_shared<PolyhedronOptions>();
+  app.add_option("SCENARIO", o->scenario, "Scenario JSON file or sample:NAME")->required();
+  app.add_option("--stance", o->stance, "Stance name (default: every stance)");
+  app.add_option("--precision", o->precision, "Stop when vol(outer) - vol(inner) <= EPS [m^3]")->capture_default_str();
+  app.add_option("--max-iterations", o->max_iterations, "Cap on support LPs after the initial six")->capture_default_str();
+  app.add_option("--method", o->method, "projection (recursive projection)")->capture_default_str();
+  app.add_option("--arithmetic", o->arithmetic, "double")->capture_default_str();
+  app.add_option("--measure", o->measure, "Next facet by support-gap or uncertainty-volume")
+      ->check(CLI::IsMember({"support-gap", "uncertainty-volume"}))->capture_default_str();
+  app.add_option("--mesh", o->mesh, "Write the inner polyhedron as a mesh (.off, .ply, .obj)");
+  AddFormatOption(app, o->format);
+  return std::function<int()>([o] { return RunPolyhedron(*o); });
+}});
+
+}  // namespace
+}  // namespace polystance::cli

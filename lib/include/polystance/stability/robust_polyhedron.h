@@ -1,0 +1,38 @@
+#pragma once
+/// \file The robust CoM polyhedron of a stance (DESIGN.md §2–3; spec/stability.md RPH-*): the
+/// recursive projection of P ∩ box with the robust-equilibrium LP as its support oracle.
+
+#include <string>
+
+#include "polystance/core/scenario.h"
+#include "polystance/geometry/polytope_3.h"
+#include "polystance/lp/simplex.h"
+#include "polystance/stability/recursive_projection.h"
+
+namespace polystance {
+
+struct RobustPolyhedronOptions {
+  ProjectionOptions projection;       ///< precision ε, iteration cap, measure, tolerances
+  Simplex<double>::Options lp;        ///< the support LP's tolerances
+  bool warm_start = true;             ///< reuse the previous optimal basis between directions
+  bool Validate(std::string* why) const;
+};
+
+struct RobustPolyhedron {
+  std::string stance;
+  ProjectionResult<double> projection;  ///< status, inner ⊆ P ∩ box ⊆ outer, volumes, counts
+  double hausdorff = 0.0;               ///< d_H(inner, outer) (inner ⊆ outer: max over outer vertices)
+  long lp_iterations = 0;               ///< simplex iterations over all support queries
+  int warm_started_queries = 0;
+  double time_ms = 0.0;                 ///< the whole computation: model, LPs, geometry
+  /// Convenience: the status of the projection.
+  ProjectionStatus status() const { return projection.status; }
+  std::string BriefReport() const;
+};
+
+/// Computes the robust polyhedron of stance `stance_index`. Throws std::out_of_range for a bad
+/// index; invalid options give status kInvalidOptions without computing.
+RobustPolyhedron ComputeRobustPolyhedron(const Scenario& scenario, std::size_t stance_index,
+                                         const RobustPolyhedronOptions& options = {});
+
+}  // namespace polystance

@@ -1,0 +1,73 @@
+#include "polystance/stability/robust_polyhedron.h"
+
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+#include "polystance/geometry/hausdorff.h"
+#include "polystance/stability/robust_lp.h"
+
+namespace polystance {
+
+bool RobustPolyhedronOptions::Validate(std::string* why) const {
+  if (!projection.Validate(why)) return false;
+  std::string lp_why;
+  if (!lp.Validate(&lp_why)) {
+    if (why) *why = "lp: " + lp_why;
+    return false;
+  }
+  return true;
+}
+
+std::string RobustPolyhedron::BriefReport() const {
+  std::ostringstream out;
+  out << "stance " << stance << ": " << ToString(projection.status) << ", " << projection.inner.vertices.size()
+      << " inner vertices, " << projection.inner.faces.size() << " faces, vol(I) " << projection.inner_volume
+      << " m^3, gap " << projection.gap_volume << " m^3, Hausdorff " << hausdorff << " m, "
+      << projection.support_queries << " LPs (" << lp_iterations << " simplex iterations), " << time_ms << " ms";
+  return out.str();
+}
+
+RobustPolyhedron ComputeRobustPolyhedron(const Scenario& scenario, std::size_t stance_index,
+                                         const RobustPolyhedronOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (stance_index >= scenario.stances.size())
+    throw std::out_of_range("stance_index " + std::to_string(stance_index) + " >= " +
+                            std::to_string(scenario.stances.size()));
+  RobustPolyhedron result;
+  result.stance = scenario.stances[stance_index].name;
+  std::string why;
+  if (!options.Validate(&why)) {
+    result.projection.status = ProjectionStatus::kInvalidOptions;
+    result.projection.message = why;
+    return result;
+  }
+  RobustLp lp(RobustModel(scenario, scenario.stances[stance_index]), options.lp);
+  // The oracle: h(d) = max dᵀc over the robust set; an infeasible LP means P ∩ box = ∅.
+  auto oracle = [&](const geometry::Vec3d& direction) {
+    if (!options.warm_start) lp.ResetSupportBasis();
+    const SupportResult answer = lp.Support(geometry::ToEigen(direction));
+    result.lp_iterations += answer.iterations;
+    result.warm_started_queries += answer.warm_start ? 1 : 0;
+    SupportAnswer<double> out;
+    if (answer.status == LpStatus::kOptimal) {
+      out.status = SupportStatus::kOptimal;
+      out.point = geometry::FromEigen<double>(answer.point);
+      out.value = answer.value;
+    } else if (answer.status == LpStatus::kInfeasible) {
+      out.status = SupportStatus::kEmpty;
+    } else {
+      out.status = SupportStatus::kFailure;  // unbounded cannot happen inside the box
+    }
+    return out;
+  };
+  const ComBox& box = scenario.com_box;
+  result.projection = RecursiveProjection<double>(oracle, geometry::FromEigen<double>(box.min()),
+                                                  geometry::FromEigen<double>(box.max()), options.projection);
+  if (!result.projection.inner.empty() && !result.projection.outer.empty())
+    result.hausdorff = geometry::Hausdorff(result.projection.inner, result.projection.outer).distance;
+  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace polystance
