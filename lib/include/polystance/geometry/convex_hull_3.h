@@ -106,7 +106,8 @@ class ConvexHull3 {
   /// std::invalid_argument naming `point` if non-finite.
   PointLocation Locate(const Point& p) const;
 
-  /// Insertions that returned kNumericalFailure since the last Build (Build counts its own).
+  /// Insertions that returned kNumericalFailure since the last Build; after Build, the input
+  /// points it finally refused (each refused point is retried once after all the others).
   int numerical_failures() const { return numerical_failures_; }
 
   HullStatus status() const { return status_; }
@@ -334,8 +335,16 @@ HullStatus ConvexHull3<T>::Build(const std::vector<Point>& points) {
   }
   interior_ = (points_[0] + points_[1] + points_[2] + points_[3]) / T(4);
   status_ = HullStatus::kOk;
+  std::vector<std::size_t> refused;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i == idx[0] || i == idx[1] || i == idx[2] || i == idx[3]) continue;
+    next_source_ = static_cast<std::int64_t>(i);
+    if (Insert(points[i]).outcome == InsertOutcome::kNumericalFailure) refused.push_back(i);
+  }
+  // A point refused for lack of a consistent cone usually fits once the hull has grown: retry
+  // each once, in input order; numerical_failures() then counts the points finally refused.
+  numerical_failures_ = 0;
+  for (std::size_t i : refused) {
     next_source_ = static_cast<std::int64_t>(i);
     Insert(points[i]);
   }

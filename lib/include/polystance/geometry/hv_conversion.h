@@ -89,6 +89,9 @@ template <class T>
 struct PointsHull3 {
   ConversionStatus status = ConversionStatus::kNotRun;
   Polytope3<T> polytope;  ///< extreme points, merged polygonal facets and their halfspaces
+  /// Input points the double hull refused (kNumericalFailure, GEO-003) even on retry: they may lie
+  /// up to their distance outside; 0 for exact T and for ordinary inputs.
+  int refused_points = 0;
 };
 
 /// The facets of conv(points) (V → H). Throws std::invalid_argument naming `points[i]` if not
@@ -101,6 +104,7 @@ PointsHull3<T> HullOfPoints(const std::vector<Vec3T<T>>& points, const HullOptio
     case HullStatus::kOk:
       out.status = ConversionStatus::kOk;
       out.polytope = hull.ToPolytope();
+      out.refused_points = hull.numerical_failures();
       break;
     case HullStatus::kInvalidOptions:
       out.status = ConversionStatus::kInvalidOptions;

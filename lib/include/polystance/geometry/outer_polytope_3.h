@@ -184,24 +184,45 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   if (vertices_.empty()) return result;
   const std::size_t nv = vertices_.size();
   slack_.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v) slack_[v] = Dot(normal, vertices_[v]) - offset;
+  // Classify with τ; but if ≥ 3 vertices of one facet F come out "on" the plane, the plane would
+  // share a 2D region with F and the rule "adjacent iff ≥ 2 common facets" would break. Such a
+  // plane is within τ of F's plane over F yet cuts elsewhere (it is slightly tilted), so decide
+  // this cut with exact signs (τ = 0) instead; if even then ≥ 3 vertices of a facet are exactly on
+  // it, the plane is F's to rounding and the cut is redundant.
+  T tol = tol_;
   int n_out = 0, n_in = 0;
-  for (std::size_t v = 0; v < nv; ++v) {
-    slack_[v] = Dot(normal, vertices_[v]) - offset;
-    if (tol_ < slack_[v]) {
-      ++n_out;
-    } else if (slack_[v] < -tol_) {
-      ++n_in;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    n_out = n_in = 0;
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (tol < slack_[v]) {
+        ++n_out;
+      } else if (slack_[v] < -tol) {
+        ++n_in;
+      }
     }
-  }
-  if (n_out == 0) {
-    result.status = CutStatus::kRedundant;
-    return result;
-  }
-  if (n_in == 0) {
-    vertices_.clear();
-    incidence_.clear();
-    halfspaces_.clear();
-    return result;
+    if (n_out == 0) {
+      result.status = CutStatus::kRedundant;
+      return result;
+    }
+    if (n_in == 0) {
+      vertices_.clear();
+      incidence_.clear();
+      halfspaces_.clear();
+      return result;
+    }
+    count_.assign(halfspaces_.size(), 0);
+    bool coplanar_face = false;
+    for (std::size_t v = 0; v < nv && !coplanar_face; ++v) {
+      if (tol < slack_[v] || slack_[v] < -tol) continue;
+      for (std::uint64_t f : incidence_[v]) coplanar_face |= ++count_[FindHalfspace(f)] >= 3;
+    }
+    if (!coplanar_face) break;
+    if (attempt == 1 || tol == T(0)) {
+      result.status = CutStatus::kRedundant;
+      return result;
+    }
+    tol = T(0);
   }
   const std::uint64_t id = next_id_++;
   new_vertices_.clear();
@@ -214,16 +235,16 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
     return inc;
   };
   for (std::size_t v = 0; v < nv; ++v) {
-    if (tol_ < slack_[v]) continue;
+    if (tol < slack_[v]) continue;
     new_vertices_.push_back(vertices_[v]);
     std::vector<std::uint64_t>& inc = next_incidence();
     inc = incidence_[v];
-    if (!(slack_[v] < -tol_)) inc.push_back(id);  // on the plane
+    if (!(slack_[v] < -tol)) inc.push_back(id);  // on the plane
   }
   for (std::size_t u = 0; u < nv; ++u) {
-    if (!(slack_[u] < -tol_)) continue;
+    if (!(slack_[u] < -tol)) continue;
     for (std::size_t w = 0; w < nv; ++w) {
-      if (!(tol_ < slack_[w])) continue;
+      if (!(tol < slack_[w])) continue;
       if (SharedCount(incidence_[u], incidence_[w]) < 2) continue;
       // x = u + t (w − u) with t = s_u / (s_u − s_w) ∈ (0, 1): the point of the edge on the plane.
       const T t = slack_[u] / (slack_[u] - slack_[w]);
