@@ -3,13 +3,18 @@
 // K = 15 and K = 10, N = 2, dt 0.15 s, Wx 1, Wu 1e−4. Prints absolute times and ratios to
 // mintim-sparse measured in the same process.
 //
-// Usage: mpc_bench [problems=20]
+// Usage: mpc_bench [problems=20]       the timing table
+//        mpc_bench study [problems=100] the [paper] §III-B study: how often the break rule of
+//                                       mintim loses optimality or feasibility vs exhaustive
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "polystance/mpc/mpc_solver.h"
@@ -112,9 +117,110 @@ void Run(int horizon, int problems) {
   }
 }
 
+// A point uniformly inside a stance polyhedron (rejection in the bounding box of its vertices).
+Vec3 SampleInside(const StanceConstraints& s, std::mt19937& rng, double margin) {
+  const std::vector<Vec3> v = PolyhedronVertices(s.h_p, s.b_p);
+  Vec3 lo = v[0], hi = v[0];
+  for (const Vec3& p : v) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (;;) {
+    const Vec3 c(lo.x() + u(rng) * (hi.x() - lo.x()), lo.y() + u(rng) * (hi.y() - lo.y()),
+                 lo.z() + u(rng) * (hi.z() - lo.z()));
+    if (MaxViolation(s.h_p, s.b_p, c) <= -margin) return c;
+  }
+}
+
+void Study(const char* name, const std::vector<StanceConstraints>& plan, bool planar, int horizon, int problems) {
+  MpcOptions options;
+  options.horizon = horizon;
+  options.lookahead = 2;
+  options.formulation = QpFormulation::kCondensed;
+  options.backend = QpBackend::kActiveSetLazy;
+  MpcSolver solver(plan, options);
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  int both = 0, lost = 0, lost_feasibility = 0, none = 0, mintim_only = 0;
+  // The break rule alone: mintim against the best of Algorithm 1's own space without the break.
+  int break_lost = 0, break_lost_feasibility = 0, space_lost = 0, nobreak_feasible = 0;
+  double worst = 0.0, sum = 0.0;
+  const int last_start = static_cast<int>(plan.size()) - 3;
+  for (int p = 0; p < problems; ++p) {
+    const int n0 = p % (last_start + 1);
+    ComState x0;
+    x0.c = SampleInside(plan[n0], rng, 0.01);
+    x0.cd = Vec3(0.2 * d(rng), 0.2 * d(rng), planar ? 0.0 : 0.1 * d(rng));
+    Vec3 target = SampleInside(plan[n0 + 2], rng, 0.0) + Vec3(0.2 * d(rng), 0.2 * d(rng), 0.0);
+    if (planar) target.z() = x0.c.z();
+    solver.SetSearch(TimingSearch::kExhaustive);
+    const MpcResult exhaustive = solver.Solve(x0, n0, target);
+    solver.SetSearch(TimingSearch::kMintim);
+    const MpcResult mintim = solver.Solve(x0, n0, target);
+    const bool e = exhaustive.status == MpcStatus::kOk, m = mintim.status == MpcStatus::kOk;
+    double nobreak = std::numeric_limits<double>::infinity();
+    const int n_eff = solver.EffectiveLookahead(n0);
+    ForEachStaircase(horizon, n_eff, [&](const Timing& t) {
+      for (int j = 1; j < n_eff; ++j) {
+        if (t.tau[j] == t.tau[j - 1]) return;  // Algorithm 1 has τ_1 < τ_2 ≤ K
+      }
+      Timing full = NoSwitchTiming(2, horizon);
+      for (int j = 0; j < n_eff; ++j) full.tau[j] = t.tau[j];
+      const MpcResult& r = solver.SolveTiming(x0, n0, target, full, QpFormulation::kCondensed, QpBackend::kActiveSetLazy);
+      if (r.status == MpcStatus::kOk) nobreak = std::min(nobreak, r.cost);
+    });
+    if (std::isfinite(nobreak)) {
+      ++nobreak_feasible;
+      if (!m) ++break_lost_feasibility;
+      else if ((mintim.cost - nobreak) / (1.0 + nobreak) > 1e-7) ++break_lost;
+      if (e && (nobreak - exhaustive.cost) / (1.0 + exhaustive.cost) > 1e-7) ++space_lost;
+    }
+    if (e && m) {
+      ++both;
+      const double gap = (mintim.cost - exhaustive.cost) / (1.0 + exhaustive.cost);
+      if (gap > 1e-7) {
+        ++lost;
+        worst = std::max(worst, (mintim.cost - exhaustive.cost) / exhaustive.cost);
+        sum += (mintim.cost - exhaustive.cost) / exhaustive.cost;
+      }
+    } else if (e) {
+      ++lost_feasibility;
+    } else if (m) {
+      ++mintim_only;
+    } else {
+      ++none;
+    }
+  }
+  std::printf("%-34s K=%2d: %3d problems: both feasible %3d, mintim suboptimal %3d (%.1f %%, mean loss %.2f %%, "
+              "worst %.2f %%), mintim infeasible but exhaustive feasible %d (%.1f %%), both infeasible %d, "
+              "inconsistent %d\n",
+              name, horizon, problems, both, lost, 100.0 * lost / std::max(1, both + lost_feasibility),
+              lost ? 100.0 * sum / lost : 0.0, 100.0 * worst, lost_feasibility,
+              100.0 * lost_feasibility / std::max(1, both + lost_feasibility), none, mintim_only);
+  std::printf("%-34s       break rule alone (vs Algorithm 1's space without break, %d feasible): suboptimal %d "
+              "(%.1f %%), infeasible %d (%.1f %%); the space itself misses the optimum in %d\n",
+              "", nobreak_feasible, break_lost, 100.0 * break_lost / std::max(1, nobreak_feasible),
+              break_lost_feasibility, 100.0 * break_lost_feasibility / std::max(1, nobreak_feasible), space_lost);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "study") {
+    const int problems = argc > 2 ? std::atoi(argv[2]) : 100;
+    std::vector<StanceConstraints> square;
+    const int facets[] = {60, 66, 74, 62, 70};
+    for (int i = 0; i < 5; ++i) {
+      square.push_back(testing::TangentPolyhedronStance(testing::PathCenter(i, 0.3, 0.0), Vec3(0.22, 0.15, 0.12),
+                                                        facets[i], testing::PaperSquareG(0.5)));
+    }
+    for (int horizon : {10, 15}) {
+      Study("tangent path, octahedral G 0.6", Plan(), false, horizon, problems);
+      Study("tangent path, eq. 26 square G 0.5", square, true, horizon, problems);
+    }
+    return 0;
+  }
   const int problems = argc > 1 ? std::atoi(argv[1]) : 20;
   Run(15, problems);
   Run(10, problems);
