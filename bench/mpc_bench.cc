@@ -3,7 +3,7 @@
 // K = 15 and K = 10, N = 2, dt 0.15 s, Wx 1, Wu 1e−4. Prints absolute times and ratios to
 // mintim-sparse measured in the same process.
 //
-// Usage: mpc_bench [problems=20]       the timing table
+// Usage: mpc_bench [problems=20] [no-ipm]  the timing table (synthetic, ridge, stairs_handrail)
 //        mpc_bench study [problems=100] the [paper] §III-B study: how often the break rule of
 //                                       mintim loses optimality or feasibility vs exhaustive
 #include <benchmark/benchmark.h>
@@ -17,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "polystance/core/scenario_io.h"
 #include "polystance/mpc/mpc_solver.h"
+#include "polystance/stability/robust_polyhedron.h"
 #include "polystance/testing/mpc_synthetic.h"
 
 namespace {
@@ -47,8 +49,45 @@ std::vector<StanceConstraints> Plan() {
   return out;
 }
 
-void Run(int horizon, int problems) {
-  const std::vector<StanceConstraints> plan = Plan();
+// Centre of each stance: the mean of its polyhedron's vertices.
+std::vector<Vec3> Centres(const std::vector<StanceConstraints>& plan) {
+  std::vector<Vec3> out;
+  for (const StanceConstraints& s : plan) {
+    const std::vector<Vec3> v = s.p_vertices.empty() ? PolyhedronVertices(s.h_p, s.b_p) : s.p_vertices;
+    Vec3 m = Vec3::Zero();
+    for (const Vec3& p : v) m += p;
+    out.push_back(m / static_cast<double>(v.size()));
+  }
+  return out;
+}
+
+// The stance plan of a scenario file: robust inner polyhedra (stability module) and each G.
+std::vector<StanceConstraints> ScenarioPlan(const std::string& name, double* polyhedra_ms, int* max_facets) {
+  const ScenarioLoadResult loaded = LoadScenarioFromFile(std::string(POLYSTANCE_SOURCE_DIR) + "/scenarios/" + name + ".json");
+  std::vector<StanceConstraints> plan;
+  if (!loaded.ok()) return plan;
+  const Scenario& sc = *loaded.scenario;
+  for (std::size_t i = 0; i < sc.stances.size(); ++i) {
+    const RobustPolyhedron p = ComputeRobustPolyhedron(sc, i);
+    *polyhedra_ms += p.time_ms;
+    const auto& inner = p.projection.inner;
+    if (inner.halfspaces.empty()) return {};
+    RowMatrix3 h(static_cast<int>(inner.halfspaces.size()), 3);
+    Eigen::VectorXd b(h.rows());
+    for (int k = 0; k < h.rows(); ++k) {
+      h.row(k) << inner.halfspaces[k].normal.x, inner.halfspaces[k].normal.y, inner.halfspaces[k].normal.z;
+      b[k] = inner.halfspaces[k].offset;
+    }
+    *max_facets = std::max(*max_facets, static_cast<int>(h.rows()));
+    StanceConstraints s = MakeStanceConstraints(h, b, sc.AccelerationPolytopeOf(i));
+    for (const auto& v : inner.vertices) s.p_vertices.emplace_back(v.x, v.y, v.z);
+    plan.push_back(std::move(s));
+  }
+  return plan;
+}
+
+void Run(const char* label, const std::vector<StanceConstraints>& plan, int horizon, int problems, bool with_ipm) {
+  const std::vector<Vec3> centres = Centres(plan);
   MpcOptions options;
   options.horizon = horizon;
   options.lookahead = 2;
@@ -72,14 +111,21 @@ void Run(int horizon, int problems) {
   std::uniform_real_distribution<double> d(-1.0, 1.0);
   int solved = 0;
   for (int p = 0; p < problems; ++p) {
-    const int n0 = p % 3;
+    const int n0 = p % std::max(1, static_cast<int>(plan.size()) - 2);
     ComState x0;
-    x0.c = testing::PathCenter(n0, 0.3, 0.05) + Vec3(0.08 * d(rng), 0.05 * d(rng), 0.04 * d(rng));
-    x0.cd = Vec3(0.1 * d(rng), 0.05 * d(rng), 0.0);
-    const Vec3 target = testing::PathCenter(n0 + 2, 0.3, 0.05) + Vec3(0.05 * d(rng), 0.05 * d(rng), 0.0);
+    x0.c = centres[n0];
+    for (int trial = 0; trial < 20; ++trial) {
+      const Vec3 c = centres[n0] + Vec3(0.05 * d(rng), 0.03 * d(rng), 0.02 * d(rng));
+      if (MaxViolation(plan[n0].h_p, plan[n0].b_p, c) < -1e-3) {
+        x0.c = c;
+        break;
+      }
+    }
+    const Vec3 target = centres[std::min<int>(n0 + 2, static_cast<int>(plan.size()) - 1)];
     double reference = 0.0;
     bool ok = true;
     for (Row& row : rows) {
+      if (!with_ipm && row.backend == ipm) continue;
       solver.SetSearch(row.search);
       solver.SetFormulation(row.formulation);
       solver.SetBackend(row.backend);
@@ -92,7 +138,7 @@ void Run(int horizon, int problems) {
       row.qps += r.qp_solves;
       row.infeasible += r.qp_infeasible;
       if (r.status != MpcStatus::kOk) ok = false;
-      if (row.search == TimingSearch::kExhaustive && row.backend == ipm) reference = r.cost;
+      if (row.search == TimingSearch::kExhaustive && row.backend == as) reference = r.cost;
     }
     if (!ok) continue;
     ++solved;
@@ -105,12 +151,12 @@ void Run(int horizon, int problems) {
       row.worst_gap = std::max(row.worst_gap, (r.cost - reference) / (1.0 + reference));
     }
   }
-  std::printf("\nK = %d, N = 2, %d problems (%d feasible), 5 stances of 60-74 facets, octahedral G\n", horizon,
-              problems, solved);
+  std::printf("\n%s: K = %d, N = 2, %d problems (%d feasible)\n", label, horizon, problems, solved);
   std::printf("%-24s %10s %10s %8s %10s %10s %12s\n", "search", "ms/MPC", "ratio", "QPs", "infeas.", "ms/QP",
               "cost gap");
   const double base = rows[0].ms;
   for (const Row& row : rows) {
+    if (!with_ipm && row.backend == ipm) continue;
     std::printf("%-24s %10.3f %10.3f %8.1f %10.1f %10.4f %12.2e\n", row.name, row.ms / problems, row.ms / base,
                 static_cast<double>(row.qps) / problems, static_cast<double>(row.infeasible) / problems,
                 row.ms / std::max(1L, row.qps), row.worst_gap);
@@ -222,7 +268,20 @@ int main(int argc, char** argv) {
     return 0;
   }
   const int problems = argc > 1 ? std::atoi(argv[1]) : 20;
-  Run(15, problems);
-  Run(10, problems);
+  const bool with_ipm = !(argc > 2 && std::string(argv[2]) == "no-ipm");
+  for (int horizon : {15, 10}) {
+    Run("synthetic, 5 stances of 60-74 facets, octahedral G", Plan(), horizon, problems, with_ipm);
+  }
+  for (const char* name : {"ridge", "stairs_handrail"}) {
+    double polyhedra_ms = 0.0;
+    int max_facets = 0;
+    const std::vector<StanceConstraints> plan = ScenarioPlan(name, &polyhedra_ms, &max_facets);
+    if (plan.empty()) {
+      std::printf("\n%s: no polyhedra\n", name);
+      continue;
+    }
+    std::printf("\n%s: %zu stances, up to %d facets, polyhedra in %.1f ms", name, plan.size(), max_facets, polyhedra_ms);
+    for (int horizon : {15, 10}) Run(name, plan, horizon, problems, with_ipm);
+  }
   return 0;
 }
