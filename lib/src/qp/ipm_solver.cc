@@ -596,8 +596,8 @@ void QpIpmSolver::Update(const QpProblem& problem) {
   a.makeCompressed();
   if (!internal::SamePattern(pu, w.p_upper)) throw std::invalid_argument("problem.P: pattern differs from Setup");
   if (!internal::SamePattern(a, w.original.A)) throw std::invalid_argument("problem.A: pattern differs from Setup");
-  // Keep the scaling factors of Setup (the pattern's analysis stays valid for any values);
-  // recompute only the scaled values.
+  // Same pattern, so the ordering, symbolic factorization and index maps of Setup stay valid;
+  // the equilibration is recomputed for the new values (it changes values only, not the pattern).
   w.original = problem;
   w.original.A = a;
   w.p_upper = pu;
