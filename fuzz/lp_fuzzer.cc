@@ -105,9 +105,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
 
   Solver::Options options;
-  options.pricing = flags & 1 ? Solver::Pricing::kBland : Solver::Pricing::kDantzig;
+  options.pricing = flags & 1 ? Solver::Pricing::kBland : (flags & 0x20 ? Solver::Pricing::kDevex : Solver::Pricing::kDantzig);
   options.harris_ratio_test = !(flags & 2);
-  options.refactor_interval = 1 + (flags >> 2) % 8;
+  options.refactor_interval = 1 + (flags >> 2) % 8;  // bits 2–4
   options.max_iterations = 5000;
   Solver solver(options);
   solver.Load(p);

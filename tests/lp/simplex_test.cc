@@ -464,7 +464,7 @@ TEST(Simplex, LP_014_RandomLpsAgreeWithVertexEnumeration) {
     const int n = m + 1 + (trial / 4) % 5;
     const bool feasible = trial % 7 != 0;
     const Lp p = testing::RandomBoundedLp(rng, m, n, feasible);
-    for (auto pricing : {Solver::Pricing::kDantzig, Solver::Pricing::kBland}) {
+    for (auto pricing : {Solver::Pricing::kDantzig, Solver::Pricing::kDevex, Solver::Pricing::kBland}) {
       Solver::Options options;
       options.pricing = pricing;
       const auto s = SolveCold(p, options);

@@ -23,7 +23,9 @@ class Simplex {
   using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   using Traits = LpScalarTraits<Scalar>;
 
-  enum class Pricing { kDantzig, kBland };
+  /// Dantzig: largest |d_j|; Devex: largest d_j²/w_j with Forrest–Goldfarb reference weights
+  /// (approximate steepest edge, reset at each Solve); Bland: smallest eligible index.
+  enum class Pricing { kDantzig, kDevex, kBland };
 
   /// Tolerances and rules (LP-010). Defaults come from LpScalarTraits<Scalar>.
   struct Options {
@@ -158,6 +160,7 @@ class Simplex {
   int eta_count_ = 0;
 
   Vector y_, d_, alpha_, rho_, rhs_, work_, basic_cost_, col_scale_;
+  Vector devex_weight_;  // total_: Devex reference weights w_j ≥ 1
   Scalar b_norm_ = Scalar(0), c_norm_ = Scalar(0);
   int refactorizations_ = 0, repairs_ = 0;
   double max_residual_ = 0.0;

@@ -83,6 +83,7 @@ void Simplex<Scalar>::Load(const LpProblem<Scalar>& problem) {
   eta_count_ = 0;
   y_.resize(m_);
   d_ = Vector::Zero(total_);
+  devex_weight_ = Vector::Ones(total_);
   alpha_.resize(m_);
   rho_.resize(m_);
   rhs_.resize(m_);
@@ -429,6 +430,8 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     factor_valid_ = false;
   }
   refactorizations_ = repairs_ = 0;
+  for (Index j = 0; j < total_; ++j) devex_weight_[j] = Scalar(1);
+  const bool devex = options_.pricing == Pricing::kDevex;
   max_residual_ = 0.0;
   s.warm_start = has_basis_;
   if (!has_basis_) {
@@ -502,8 +505,9 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
         dq = dj;
         break;
       }
-      if (Traits::Abs(dj) > best) {
-        best = Traits::Abs(dj);
+      const Scalar score = devex ? dj * dj / devex_weight_[j] : Traits::Abs(dj);
+      if (score > best) {
+        best = score;
         q = j;
         dq = dj;
       }
@@ -644,6 +648,18 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
           !verified) {
         refresh();
         continue;
+      }
+      if (devex) {
+        // w_j ← max(w_j, (α_rj/α_r)² w_q) along the pivot row α_rj = ρᵀA_j; w_leaving = max(w_q/α_r², 1).
+        const Scalar wq = devex_weight_[q];
+        const Scalar ar = alpha_[r];
+        for (Index j = 0; j < total_; ++j) {
+          if (status_[j] == VariableStatus::kBasic || IsFixed(j) || j == q) continue;
+          const Scalar ratio = ColumnDot(j, rho_) / ar;
+          if (ratio == Scalar(0)) continue;
+          devex_weight_[j] = std::max(devex_weight_[j], ratio * ratio * wq);
+        }
+        devex_weight_[basic_[r]] = std::max(wq / (ar * ar), Scalar(1));
       }
     }
 
