@@ -139,6 +139,42 @@ TEST(OuterPolytope3, GEO_001_LengthScaleSetsTheTolerance) {
   EXPECT_FALSE(bad.Validate(nullptr));
 }
 
+// Found by fuzzing cuts through vertices ± ~τ: the last cut nearly coincides with an earlier facet
+// over a region, so 3 vertices of the new face would lie on that facet — a configuration that
+// makes the "adjacent iff 2 common facets" rule ambiguous (on another fuzzed sequence, not kept,
+// it broke Euler's formula). Such a cut is refused with kNumericalFailure and the polytope stays a
+// consistent outer bound.
+TEST(OuterPolytope3, GEO_010_NearlyCoincidentCutIsRefused) {
+  const std::vector<std::array<double, 4>> cuts = {
+      {-1.9999999992489828, -6.2908085330901623e-10, 1.0000000006304666, 6},
+      {-1.0000000004350911, 1.0000000005902829, -1.0000000004655754, 4},
+      {2.0000000009962755, -1.0000000002203169, -0.99999999900095304, 7.9999999979298524},
+      {-1.0000000001399496, 1.0000000008410839, -2.0000000003367107, 0.50000000023417324},
+      {2.0000000003103837, -1.9999999994734565, -1.9999999998226381, 0.49999999909933357},
+      {-1.999999998989868, 1.0000000000886811, 2.217025033688163e-11, 6},
+      {-0.99999999952333962, 1.9999999987446095, 3.3809631763744483e-10, 2},
+      {-0.99999999974919906, 2.0000000001136224, -0.99999999986282162, 4},
+      {2.000000000404607, -1.0000000002868277, -1.9999999996965447, 3},
+      {1.3662416770103303e-09, 1.0000000004392482, -1.9999999991769295, 3},
+      {-1.0000000008784962, -0.99999999960509245, -3.8382245895726323e-10, 4},
+      {0.99999999963419084, -2.0000000006263097, -0.99999999935290584, 4},
+      {-1.9676097173982447e-10, 2.0000000013537709, -2.0000000002632716, 4},
+      {-0.99999999924759708, 1.9999999986753276, 0.99999999936260531, 3},
+  };
+  Outer o({-4, -4, -4}, {4, 4, 4});
+  std::vector<CutStatus> statuses;
+  for (const auto& c : cuts) statuses.push_back(o.Cut({c[0], c[1], c[2]}, c[3]).status);
+  EXPECT_EQ(statuses.back(), CutStatus::kNumericalFailure);
+  ExpectConsistent(o);
+  for (std::size_t k = 0; k + 1 < statuses.size(); ++k) {
+    EXPECT_NE(statuses[k], CutStatus::kNumericalFailure);
+  }
+  const std::size_t before = o.halfspaces().size();
+  const auto& c = cuts.back();
+  EXPECT_EQ(o.Cut({c[0], c[1], c[2]}, c[3]).status, CutStatus::kNumericalFailure);
+  EXPECT_EQ(o.halfspaces().size(), before);
+}
+
 TEST(OuterPolytope3, GEO_022_ContractViolations) {
   double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(Outer({0, 0, 0}, {1, 0, 1}), std::invalid_argument);

@@ -47,6 +47,7 @@ std::string ToString(CutStatus status) {
     case CutStatus::kCut: return "cut";
     case CutStatus::kRedundant: return "redundant";
     case CutStatus::kEmpty: return "empty";
+    case CutStatus::kNumericalFailure: return "numerical_failure";
     case CutStatus::kInvalidOptions: return "invalid_options";
   }
   return "unknown";

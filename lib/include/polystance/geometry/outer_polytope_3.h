@@ -26,6 +26,8 @@ enum class CutStatus {
   kCut,             ///< some vertex was beyond by > τ: the polytope shrank, the halfspace is a facet
   kRedundant,       ///< no vertex beyond by > τ: nothing changed, the halfspace was not added
   kEmpty,           ///< no vertex strictly inside (< −τ): the rest is empty or flat; now empty
+  kNumericalFailure,  ///< double only: the cut nearly coincides with a facet over a region; the
+                      ///< polytope is unchanged (still an outer bound), the halfspace not added
   kInvalidOptions,  ///< OuterOptions::Validate failed; nothing is done
 };
 
@@ -254,6 +256,21 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
                             incidence_[w].end(), std::back_inserter(inc));
       inc.push_back(id);
       ++result.vertices_added;
+    }
+  }
+  // Two distinct planes meet a convex face in at most 2 points, so no old facet may carry ≥ 3
+  // vertices of the new face. With rounding it can (the cut nearly coincides with a facet over a
+  // region): the adjacency rule would break, so refuse the cut and keep the (still outer) polytope.
+  count_.assign(halfspaces_.size(), 0);
+  for (std::size_t v = 0; v < used; ++v) {
+    const std::vector<std::uint64_t>& inc = new_incidence_[v];
+    if (inc.empty() || inc.back() != id) continue;
+    for (std::size_t k = 0; k + 1 < inc.size(); ++k) {
+      if (++count_[FindHalfspace(inc[k])] >= 3) {
+        result.status = CutStatus::kNumericalFailure;
+        result.vertices_added = 0;
+        return result;
+      }
     }
   }
   result.vertices_removed = n_out;
