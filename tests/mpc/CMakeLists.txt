@@ -6,3 +6,5 @@ polystance_add_test(mpc_closed_loop_test SOURCES closed_loop_test.cc DEPS polyst
 polystance_add_test(mpc_cli_test SOURCES cli_mpc_test.cc DEPS polystance::mpc nlohmann_json::nlohmann_json)
 target_compile_definitions(mpc_cli_test PRIVATE POLYSTANCE_CLI="$<TARGET_FILE:polystance>")
 add_dependencies(mpc_cli_test polystance)
+polystance_add_test(mpc_closed_loop_scenarios_test SOURCES closed_loop_scenarios_test.cc
+  DEPS polystance::mpc polystance::stability LABELS unit slow)

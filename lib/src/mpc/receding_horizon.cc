@@ -41,7 +41,12 @@ double Violation(const StanceConstraints& s, const Vec3& c) {
 }  // namespace
 
 std::string ToString(TargetPolicy policy) {
-  return policy == TargetPolicy::kWindowCentre ? "window_centre" : "final_target";
+  switch (policy) {
+    case TargetPolicy::kWindowCentre: return "window_centre";
+    case TargetPolicy::kFinalTarget: return "final_target";
+    case TargetPolicy::kNextCentre: return "next_centre";
+  }
+  return "unknown";
 }
 
 std::string ToString(ClosedLoopStatus status) {
@@ -65,6 +70,7 @@ RecedingHorizon::RecedingHorizon(std::vector<StanceConstraints> stances, const M
 Vec3 RecedingHorizon::TargetFor(int start_stance) const {
   const int last = static_cast<int>(centres_.size()) - 1;
   if (policy_ == TargetPolicy::kFinalTarget) return final_target_;
+  if (policy_ == TargetPolicy::kNextCentre) return start_stance + 1 >= last ? final_target_ : centres_[start_stance + 1];
   const int window_end = start_stance + solver_.options().lookahead;
   return window_end >= last ? final_target_ : centres_[window_end];
 }

@@ -17,6 +17,8 @@ enum class TargetPolicy {
   kWindowCentre,  ///< centre of the last stance in the window N0 + N', or `final_target` once the
                   ///< last stance is in the window
   kFinalTarget,   ///< always `final_target` (the paper's choice; can stall, DESIGN.md §4)
+  kNextCentre,    ///< centre of stance N0 + 1 (the one the FSM waits for), `final_target` in
+                  ///< the last stance: forces entry into a thin next polyhedron
 };
 
 std::string ToString(TargetPolicy policy);
