@@ -1,0 +1,64 @@
+#pragma once
+/// \file The robust CoM polyhedron by the contact wrench cone (DESIGN.md §2 "CWC method",
+/// spec/cwc.md CWC-*): an algorithm independent of the recursive projection, used to cross-check it.
+///
+/// W = cone{(g_ik, (r_i − o)/L × g_ik)} ⊂ R⁶ over points i and generators k; its face form
+/// H_f w_f + H_τ w_τ ≤ 0 (and equalities) by double description; then
+/// P = ∩_j {c : H_f w_j + H_τ (c' × w_j) ≤ 0} ∩ box with c' = (c − o)/L. Since
+/// h_τᵀ(c' × w) = (w × h_τ)ᵀ c' (c × w = −[w]× c), each row is a halfspace in c.
+
+#include <string>
+#include <vector>
+
+#include "polystance/core/scenario.h"
+#include "polystance/geometry/double_description.h"
+#include "polystance/geometry/polytope_3.h"
+
+namespace polystance {
+
+enum class CwcStatus {
+  kNotRun,                  ///< not computed
+  kOk,                      ///< P ∩ box is full-dimensional (touches_box says if the box cuts it)
+  kEmpty,                   ///< no robust CoM in the box, even with the offsets relaxed by δ
+  kDegenerate,              ///< P ∩ box is flat: empty as given, non-empty with offsets relaxed by δ
+  kUnsupportedForceBounds,  ///< some point has fmin > 0 or fmax < ∞: W is not a cone (CWC-005)
+  kNumericalFailure,        ///< the double description failed (too many rays)
+  kInvalidOptions,          ///< CwcOptions::Validate failed
+};
+
+/// snake_case name: "ok", "empty", "degenerate", "unsupported_force_bounds", …
+const char* ToString(CwcStatus status);
+
+struct CwcOptions {
+  geometry::DdOptions dd;            ///< zero test |aᵀr| ≤ tol ‖a‖₁ ‖r‖∞ in the 6D double description
+  double geometry_tolerance = 1e-10; ///< τ = tol · box diagonal for the halfspace intersection
+  /// δ = relaxation · L for the empty/degenerate test (L the model's length scale).
+  double degenerate_relaxation = 1e-7;
+  bool Validate(std::string* why) const;
+};
+
+struct CwcPolyhedron {
+  CwcStatus status = CwcStatus::kNotRun;
+  std::string message = "ComputeCwcPolyhedron was not called.";
+  std::string stance;
+  int cwc_generators = 0;   ///< (g_ik, r_i × g_ik) fed to the double description
+  int cwc_facets = 0;       ///< inequalities of W's face form
+  int cwc_equalities = 0;   ///< equalities (W not full-dimensional)
+  int candidate_halfspaces = 0;  ///< rows (facet, vertex of G) with a non-zero normal in c
+  /// The irredundant halfspaces nᵀc ≤ b of P (unit n), without the box.
+  std::vector<geometry::Halfspace3<double>> halfspaces;
+  /// P ∩ box: vertices, faces, halfspaces (box faces have origin kBox).
+  geometry::Polytope3d polytope;
+  double volume = 0.0;
+  bool touches_box = false;  ///< a box face is a facet (P alone may be unbounded)
+  geometry::DdSummary dd;
+  double dd_time_ms = 0.0, intersection_time_ms = 0.0, time_ms = 0.0;
+  std::string BriefReport() const;
+};
+
+/// The CWC polyhedron of stance `stance_index`. Throws std::out_of_range for a bad index; invalid
+/// options give kInvalidOptions without computing.
+CwcPolyhedron ComputeCwcPolyhedron(const Scenario& scenario, std::size_t stance_index,
+                                   const CwcOptions& options = {});
+
+}  // namespace polystance

@@ -1,0 +1,227 @@
+// The CWC method against the closed form, the recursive projection and the membership LP
+// (spec/cwc.md CWC-*).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "polystance/core/samples.h"
+#include "polystance/core/scenario_io.h"
+#include "polystance/geometry/hausdorff.h"
+#include "polystance/stability/cwc.h"
+#include "polystance/stability/robust_lp.h"
+#include "polystance/stability/robust_model.h"
+#include "polystance/stability/robust_polyhedron.h"
+
+namespace polystance {
+namespace {
+
+Scenario Sample(const std::string& name) { return *LoadScenarioFromString(SampleScenarioText(name)).scenario; }
+
+// Flat horizontal square [−h, h]² at z = 0, four point contacts, friction μ, G = conv{±a e_x, ±a e_y}.
+Scenario FlatSquare(double h, double mu, double a, const Vec3& box_min, const Vec3& box_max) {
+  Scenario s;
+  s.name = "flat";
+  s.mass = 58.0;
+  s.com_box = ComBox(box_min, box_max);
+  s.acceleration_polytope = AccelerationPolytope({Vec3(a, 0, 0), Vec3(-a, 0, 0), Vec3(0, a, 0), Vec3(0, -a, 0)});
+  Stance stance{"square", {}, StanceAction::kInitial, std::nullopt};
+  int i = 0;
+  for (const auto& [x, y] : {std::pair{-h, -h}, {h, -h}, {h, h}, {-h, h}})
+    stance.contacts.push_back(Contact::Point("c" + std::to_string(i++), Vec3(x, y, 0), Mat3::Identity(), mu));
+  s.stances = {stance};
+  return s;
+}
+
+// Every stance of the sample with the force-bounded contacts (the hands) removed; stances left
+// without contacts are dropped.
+Scenario WithoutBoundedContacts(Scenario s) {
+  std::vector<Stance> kept;
+  for (Stance stance : s.stances) {
+    std::vector<Contact> contacts;
+    for (const Contact& c : stance.contacts) {
+      bool bounded = false;
+      for (const ContactPoint& p : c.UnilateralPoints())
+        bounded = bounded || p.bounds.min > 0.0 || std::isfinite(p.bounds.max);
+      if (!bounded) contacts.push_back(c);
+    }
+    stance.contacts = contacts;
+    if (!contacts.empty()) kept.push_back(stance);
+  }
+  s.stances = kept;
+  return s;
+}
+
+// Random contact sets without force bounds: 2–5 points in [−0.5, 0.5]² × [0, 0.3], normals tilted
+// ≤ 40° from +z, μ ∈ [0.3, 1]; G a random tetrahedron of accelerations ≤ 2 m/s².
+Scenario RandomContacts(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+  Scenario s;
+  s.name = "random";
+  s.mass = 40.0;
+  s.com_box = ComBox(Vec3(-2, -2, 0), Vec3(2, 2, 2));
+  std::vector<Vec3> accelerations;
+  for (int j = 0; j < 4; ++j) accelerations.push_back(Vec3(2 * u(rng), 2 * u(rng), 2 * u(rng)));
+  s.acceleration_polytope = AccelerationPolytope(accelerations);
+  Stance stance{"random", {}, StanceAction::kInitial, std::nullopt};
+  const int n = 2 + static_cast<int>(unit(rng) * 3.999);
+  for (int i = 0; i < n; ++i) {
+    const double tilt = 0.7 * unit(rng), azimuth = 3.14159 * u(rng);
+    const Vec3 normal(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
+    stance.contacts.push_back(Contact::Point("p" + std::to_string(i), Vec3(0.5 * u(rng), 0.5 * u(rng), 0.3 * unit(rng)),
+                                             FrameFromNormal(normal), 0.3 + 0.7 * unit(rng)));
+  }
+  s.stances = {stance};
+  return s;
+}
+
+RobustPolyhedronOptions Exact() {
+  RobustPolyhedronOptions o;
+  o.projection.precision = 0.0;  // until every facet is final
+  return o;
+}
+
+double BoxDiagonal(const Scenario& s) { return (s.com_box.max() - s.com_box.min()).norm(); }
+
+// CWC-003: d_H(P_cwc, inner) ≤ d_H(inner, outer) + η, η = 1e−6 · box diagonal.
+// Returns true when both are full-dimensional and were compared by distance.
+bool ExpectAgreement(const Scenario& s, std::size_t i, const std::string& what) {
+  const CwcPolyhedron cwc = ComputeCwcPolyhedron(s, i);
+  const RobustPolyhedron proj = ComputeRobustPolyhedron(s, i, Exact());
+  if (proj.status() == ProjectionStatus::kEmpty) {
+    EXPECT_EQ(cwc.status, CwcStatus::kEmpty) << what << ": " << cwc.message;
+    return false;
+  }
+  if (proj.status() == ProjectionStatus::kDegenerate) {  // e.g. two point contacts: P is flat
+    EXPECT_EQ(cwc.status, CwcStatus::kDegenerate) << what << ": " << cwc.message;
+    return false;
+  }
+  EXPECT_EQ(proj.status(), ProjectionStatus::kOk) << what << ": " << proj.projection.message;
+  EXPECT_EQ(cwc.status, CwcStatus::kOk) << what << ": " << cwc.message;
+  if (proj.status() != ProjectionStatus::kOk || cwc.status != CwcStatus::kOk) return false;
+  const double bound = proj.hausdorff + 1e-6 * BoxDiagonal(s);
+  const auto d = geometry::Hausdorff(cwc.polytope, proj.projection.inner);
+  EXPECT_LE(d.distance, bound) << what << " (projection gap " << proj.hausdorff << ")";
+  EXPECT_NEAR(cwc.volume, proj.projection.inner_volume,
+              std::max(1e-9, proj.projection.gap_volume + 1e-6 * std::abs(cwc.volume)))
+      << what;
+  return true;
+}
+
+TEST(Cwc, CWC_001_FlatSquareMatchesTheClosedForm) {
+  const double h = 0.1, a = 0.5, k = a / 9.81, z0 = 0.2, z1 = 1.2;
+  const Scenario s = FlatSquare(h, 10.0, a, Vec3(-1, -1, z0), Vec3(1, 1, z1));
+  const CwcPolyhedron r = ComputeCwcPolyhedron(s, 0);
+  ASSERT_EQ(r.status, CwcStatus::kOk) << r.message;
+  EXPECT_EQ(r.cwc_generators, 4 * s.friction_sides);
+  EXPECT_GT(r.cwc_facets, 0);
+  EXPECT_EQ(r.cwc_equalities, 0);
+  ASSERT_EQ(r.polytope.vertices.size(), 8u);
+  for (double z : {z0, z1})
+    for (double sx : {-1.0, 1.0})
+      for (double sy : {-1.0, 1.0}) {
+        const Vec3 e(sx * (h - k * z), sy * (h - k * z), z);
+        double nearest = INFINITY;
+        for (const auto& v : r.polytope.vertices) nearest = std::min(nearest, (geometry::ToEigen(v) - e).norm());
+        EXPECT_LE(nearest, 1e-9) << e.transpose();
+      }
+  EXPECT_NEAR(r.volume, 4.0 / (3.0 * k) * (std::pow(h - k * z0, 3) - std::pow(h - k * z1, 3)), 1e-10);
+  // The four slanted sides |c_x|, |c_y| ≤ h − k c_z are the irredundant halfspaces (the box gives z).
+  ASSERT_EQ(r.halfspaces.size(), 4u);
+  for (const auto& hs : r.halfspaces) {
+    EXPECT_NEAR(std::abs(hs.normal.z), k / std::sqrt(1 + k * k), 1e-9);
+    EXPECT_NEAR(hs.offset, h / std::sqrt(1 + k * k), 1e-9);
+  }
+  EXPECT_TRUE(r.touches_box);
+  EXPECT_GE(r.dd_time_ms, 0.0);
+  // The row formula h_τᵀ(c × w) = (w × h_τ)ᵀc: the projection's LP-derived polyhedron is the same.
+  EXPECT_TRUE(ExpectAgreement(s, 0, "flat square"));
+}
+
+TEST(Cwc, CWC_002_VerticesAreRobustByTheMembershipLp) {
+  std::mt19937 rng(5);
+  std::vector<Scenario> cases = {FlatSquare(0.2, 0.6, 1.0, Vec3(-1, -1, 0.1), Vec3(1, 1, 1.5)),
+                                 WithoutBoundedContacts(Sample("ridge"))};
+  for (int t = 0; t < 10; ++t) cases.push_back(RandomContacts(rng));
+  int checked = 0;
+  for (const Scenario& s : cases) {
+    for (std::size_t i = 0; i < s.stances.size(); ++i) {
+      const CwcPolyhedron r = ComputeCwcPolyhedron(s, i);
+      if (r.status != CwcStatus::kOk) continue;
+      RobustLp lp(RobustModel(s, s.stances[i]));
+      for (const auto& v : r.polytope.vertices) {
+        const RobustnessResult m = lp.Check(geometry::ToEigen(v), false);
+        EXPECT_TRUE(m.robust) << s.name << " " << i << " " << geometry::ToEigen(v).transpose() << " " << m.message;
+        ++checked;
+      }
+      // A point beyond each facet by 1e−4 · L is not robust.
+      for (const auto& hs : r.halfspaces) {
+        Vec3 centroid = Vec3::Zero();
+        for (const auto& v : r.polytope.vertices) centroid += geometry::ToEigen(v);
+        centroid /= static_cast<double>(r.polytope.vertices.size());
+        const Vec3 n = geometry::ToEigen(hs.normal);
+        const Vec3 beyond = centroid + (hs.offset - n.dot(centroid) + 1e-4 * BoxDiagonal(s)) * n;
+        if ((beyond.array() < s.com_box.min().array()).any() || (beyond.array() > s.com_box.max().array()).any())
+          continue;
+        EXPECT_FALSE(lp.Check(beyond, false).robust) << s.name << " " << i << " " << beyond.transpose();
+      }
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(Cwc, CWC_003_AgreesWithProjection) {
+  ExpectAgreement(FlatSquare(0.15, 0.5, 1.5, Vec3(-1, -1, 0.0), Vec3(1, 1, 1.0)), 0, "flat square μ 0.5");
+  ExpectAgreement(Sample("flat_square"), 0, "sample flat_square");
+  for (const std::string name : {"ridge", "stairs_handrail"}) {
+    const Scenario s = WithoutBoundedContacts(Sample(name));
+    ASSERT_FALSE(s.stances.empty());
+    for (std::size_t i = 0; i < s.stances.size(); ++i) ExpectAgreement(s, i, name + " " + s.stances[i].name);
+  }
+  std::mt19937 rng(17);
+  int compared = 0;
+  for (int t = 0; t < 20; ++t) compared += ExpectAgreement(RandomContacts(rng), 0, "random " + std::to_string(t));
+  EXPECT_GE(compared, 8);
+}
+
+TEST(Cwc, CWC_004_EmptyAndDegenerate) {
+  // The apex of the flat-square pyramid is at z = h/k; a box above it holds no robust CoM.
+  const double h = 0.1, a = 0.5, k = a / 9.81;
+  const Scenario above = FlatSquare(h, 10.0, a, Vec3(-1, -1, h / k + 0.1), Vec3(1, 1, h / k + 1));
+  EXPECT_EQ(ComputeCwcPolyhedron(above, 0).status, CwcStatus::kEmpty);
+  EXPECT_EQ(ComputeRobustPolyhedron(above, 0, Exact()).status(), ProjectionStatus::kEmpty);
+  // A single frictionless point with G = {0}: P is the vertical line above it (no interior).
+  Scenario line = FlatSquare(h, 0.0, a, Vec3(-1, -1, 0.1), Vec3(1, 1, 1));
+  line.acceleration_polytope = AccelerationPolytope({Vec3::Zero()});
+  line.stances[0].contacts.erase(line.stances[0].contacts.begin() + 1, line.stances[0].contacts.end());
+  const CwcPolyhedron r = ComputeCwcPolyhedron(line, 0);
+  EXPECT_EQ(r.status, CwcStatus::kDegenerate) << r.message;
+  EXPECT_GT(r.cwc_equalities, 0);  // W is a ray: not full-dimensional
+  // G = {0} with the full square: the vertical prism over the support square, cut by the box.
+  Scenario prism = FlatSquare(h, 0.0, a, Vec3(-1, -1, 0.1), Vec3(1, 1, 1));
+  prism.acceleration_polytope = AccelerationPolytope({Vec3::Zero()});
+  const CwcPolyhedron p = ComputeCwcPolyhedron(prism, 0);
+  ASSERT_EQ(p.status, CwcStatus::kOk) << p.message;
+  EXPECT_NEAR(p.volume, 4 * h * h * 0.9, 1e-10);
+  // Invalid options are reported, not computed.
+  CwcOptions bad;
+  bad.geometry_tolerance = -1.0;
+  EXPECT_EQ(ComputeCwcPolyhedron(prism, 0, bad).status, CwcStatus::kInvalidOptions);
+}
+
+TEST(Cwc, CWC_005_ForceBoundsAreUnsupported) {
+  for (const std::string name : {"wall_push", "stairs_handrail"}) {
+    const Scenario s = Sample(name);
+    const CwcPolyhedron r = ComputeCwcPolyhedron(s, 0);
+    EXPECT_EQ(r.status, CwcStatus::kUnsupportedForceBounds) << name;
+    EXPECT_STREQ(ToString(r.status), "unsupported_force_bounds");
+    EXPECT_TRUE(r.polytope.empty());
+  }
+  // A positive fmin alone also makes the wrench set a non-cone.
+  Scenario s = FlatSquare(0.1, 1.0, 0.5, Vec3(-1, -1, 0.1), Vec3(1, 1, 1));
+  s.stances[0].contacts[0] = Contact::Point("c0", Vec3(-0.1, -0.1, 0), Mat3::Identity(), 1.0, NormalForceBounds{1.0, INFINITY});
+  EXPECT_EQ(ComputeCwcPolyhedron(s, 0).status, CwcStatus::kUnsupportedForceBounds);
+}
+
+}  // namespace
+}  // namespace polystance
