@@ -1,12 +1,14 @@
 // `polystance polyhedron SCENARIO [--stance NAME] [--precision EPS] [--max-iterations N]
-// [--method projection] [--arithmetic double] [--measure support-gap|uncertainty-volume]
+// [--method projection|cwc] [--arithmetic double] [--measure support-gap|uncertainty-volume]
 // [--mesh FILE.off|.ply|.obj]` (DESIGN.md §8, spec/cli.md CLI-005): the robust CoM polyhedron of
-// a stance (all stances when --stance is omitted), inner and outer approximations.
+// a stance (all stances when --stance is omitted), inner and outer approximations; with cwc both are
+// the polyhedron of the contact-wrench-cone method (spec/cwc.md).
 #include <iostream>
 #include <memory>
 
 #include "cli_common.h"
 #include "polystance/geometry/mesh_io.h"
+#include "polystance/stability/cwc.h"
 #include "polystance/stability/robust_polyhedron.h"
 
 namespace polystance::cli {
@@ -54,9 +56,31 @@ nlohmann::json ResultJson(const RobustPolyhedron& r, const PolyhedronOptions& o)
           {"affine_dimension", p.affine_dimension}};
 }
 
+// The CWC polyhedron is exact: inner = outer, zero gap (CLI-005, spec/cwc.md).
+nlohmann::json CwcJson(const CwcPolyhedron& r, const PolyhedronOptions& o) {
+  const bool ok = r.status == CwcStatus::kOk;
+  const nlohmann::json polytope = PolytopeJson(r.polytope, r.volume);
+  return {{"status", ToString(r.status)},
+          {"message", r.message},
+          {"stance", r.stance},
+          {"method", o.method},
+          {"arithmetic", o.arithmetic},
+          {"iterations", 0},
+          {"lp_solves", 0},
+          {"lp_iterations", 0},
+          {"time_ms", r.time_ms},
+          {"inner", polytope},
+          {"outer", polytope},
+          {"gap", {{"volume", 0.0}, {"hausdorff", 0.0}}},
+          {"affine_dimension", ok ? nlohmann::json(3) : nlohmann::json(nullptr)},
+          {"cwc", {{"generators", r.cwc_generators}, {"facets", r.cwc_facets}, {"equalities", r.cwc_equalities},
+                   {"candidate_halfspaces", r.candidate_halfspaces}, {"dd_time_ms", r.dd_time_ms},
+                   {"intersection_time_ms", r.intersection_time_ms}}}};
+}
+
 int RunPolyhedron(const PolyhedronOptions& o) {
-  if (o.method != "projection") {
-    std::cerr << "--method: '" << o.method << "' is not available in this build (available: projection)\n";
+  if (o.method != "projection" && o.method != "cwc") {
+    std::cerr << "--method: '" << o.method << "' is not available in this build (available: projection, cwc)\n";
     return kExitUsage;
   }
   if (o.arithmetic != "double") {
@@ -92,6 +116,20 @@ int RunPolyhedron(const PolyhedronOptions& o) {
   }
   nlohmann::json all = nlohmann::json::array();
   for (std::size_t index : stances) {
+    if (o.method == "cwc") {
+      const CwcPolyhedron r = ComputeCwcPolyhedron(*scenario, index);
+      if (o.format == Format::kText) std::cout << r.BriefReport() << "\n";
+      all.push_back(CwcJson(r, o));
+      if (!o.mesh.empty()) {
+        if (r.polytope.empty()) {
+          std::cerr << "--mesh: no polyhedron to write (status " << ToString(r.status) << ")\n";
+        } else if (!geometry::WriteMeshFile(o.mesh, r.polytope, &why)) {
+          std::cerr << "--mesh: " << why << "\n";
+          return kExitUsage;
+        }
+      }
+      continue;
+    }
     const RobustPolyhedron r = ComputeRobustPolyhedron(*scenario, index, options);
     if (o.format == Format::kText) std::cout << r.BriefReport() << "\n";
     all.push_back(ResultJson(r, o));
@@ -114,7 +152,7 @@ const bool kRegistered = RegisterCommand({"polyhedron", "Robust CoM polyhedron o
   app.add_option("--stance", o->stance, "Stance name (default: every stance)");
   app.add_option("--precision", o->precision, "Stop when vol(outer) - vol(inner) <= EPS [m^3]")->capture_default_str();
   app.add_option("--max-iterations", o->max_iterations, "Cap on support LPs after the initial six")->capture_default_str();
-  app.add_option("--method", o->method, "projection (recursive projection)")->capture_default_str();
+  app.add_option("--method", o->method, "projection (recursive projection) or cwc (contact wrench cone)")->capture_default_str();
   app.add_option("--arithmetic", o->arithmetic, "double")->capture_default_str();
   app.add_option("--measure", o->measure, "Next facet by support-gap or uncertainty-volume")
       ->check(CLI::IsMember({"support-gap", "uncertainty-volume"}))->capture_default_str();

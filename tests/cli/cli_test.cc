@@ -153,7 +153,21 @@ TEST(Cli, CLI_005_PolyhedronJsonMeshAndErrors) {
   const CliRun bad_stance = Polystance("polyhedron sample:ridge --stance nope");
   EXPECT_EQ(bad_stance.status, 2);
   EXPECT_NE(bad_stance.err.find("--stance: no stance called 'nope'"), std::string::npos);
-  EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --method cwc").status, 2);
+  const CliRun cwc = Polystance("polyhedron sample:flat_square --stance square --method cwc");
+  ASSERT_EQ(cwc.status, 0) << cwc.err;
+  const auto cwc_out = nlohmann::json::parse(cwc.out);
+  EXPECT_EQ(cwc_out["status"], "ok");
+  EXPECT_EQ(cwc_out["method"], "cwc");
+  EXPECT_EQ(cwc_out["inner"]["vertices"].size(), 8u);
+  EXPECT_NEAR(cwc_out["inner"]["volume"].get<double>(), 0.017415, 1e-5);
+  EXPECT_EQ(cwc_out["inner"], cwc_out["outer"]);
+  EXPECT_EQ(cwc_out["gap"]["volume"].get<double>(), 0.0);
+  EXPECT_EQ(cwc_out["gap"]["hausdorff"].get<double>(), 0.0);
+  EXPECT_GT(cwc_out["cwc"]["facets"].get<int>(), 0);
+  const CliRun bounded = Polystance("polyhedron sample:wall_push --stance push --method cwc");
+  EXPECT_EQ(bounded.status, 0) << bounded.err;  // a known limitation is an outcome, not an error
+  EXPECT_EQ(nlohmann::json::parse(bounded.out)["status"], "unsupported_force_bounds");
+  EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --method nope").status, 2);
   EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --arithmetic exact").status, 2);
   EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --mesh out.stl").status, 2);
   const CliRun negative = Polystance("polyhedron sample:ridge --stance start --precision -1");
