@@ -65,15 +65,7 @@ int RunMpc(const MpcCliOptions& o) {
       else std::cout << out["status"].get<std::string>() << ": " << out["message"].get<std::string>() << "\n";
       return kExitOk;
     }
-    mpc::RowMatrix3 h(static_cast<int>(inner.halfspaces.size()), 3);
-    Eigen::VectorXd b(h.rows());
-    for (int k = 0; k < h.rows(); ++k) {
-      const auto& hs = inner.halfspaces[k];
-      h.row(k) << hs.normal.x, hs.normal.y, hs.normal.z;
-      b[k] = hs.offset;
-    }
-    mpc::StanceConstraints s = mpc::MakeStanceConstraints(h, b, scenario->AccelerationPolytopeOf(i));
-    for (const auto& v : inner.vertices) s.p_vertices.emplace_back(v.x, v.y, v.z);
+    mpc::StanceConstraints s = mpc::StanceConstraintsFromPolytope(inner, scenario->AccelerationPolytopeOf(i));
     stances.push_back(std::move(s));
   }
   const Vec3 final_target = scenario->mpc.target.value_or(Vec3::Zero());

@@ -103,8 +103,25 @@ TEST(Cli, CLI_003_RunWritesItsOutputsAndSaysWhere) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("scenario stairs_handrail"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("outputs written to " + dir.string()), std::string::npos) << run.out;
-  for (const char* file : {"summary.txt", "summary.json", "scenario.json"})
+  for (const char* file : {"summary.txt", "summary.json", "scenario.json", "polyhedra.json", "polyhedron_start.off"})
     EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  const auto polyhedra = nlohmann::json::parse(ReadAll(dir / "polyhedra.json"));
+  ASSERT_EQ(polyhedra["polyhedra"].size(), 13u);
+  for (const auto& p : polyhedra["polyhedra"]) {
+    EXPECT_EQ(p["status"], "ok") << p["stance"];
+    EXPECT_GT(p["inner"]["volume"].get<double>(), 0.0);
+    EXPECT_LE(p["gap"]["volume"].get<double>(), 1e-3);
+  }
+  EXPECT_NE(run.out.find("robust CoM polyhedra"), std::string::npos);
+  // The closed loop reaches the last stance; its trajectory and plots are written.
+  for (const char* file : {"trajectory.json", "trajectory.csv", "path_top.svg", "path_side.svg", "com_vs_time.svg"})
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  const auto trajectory = nlohmann::json::parse(ReadAll(dir / "trajectory.json"));
+  EXPECT_EQ(trajectory["status"], "reached_last_stance") << trajectory["message"];
+  EXPECT_EQ(trajectory["switch_times"].size(), 12u);
+  EXPECT_GT(trajectory["samples"].size(), 100u);
+  EXPECT_EQ(trajectory["samples"].back()["stance"], 12);
+  EXPECT_EQ(ReadAll(dir / "path_top.svg").rfind("<svg", 0), 0u);
   const auto summary = nlohmann::json::parse(ReadAll(dir / "summary.json"));
   EXPECT_EQ(summary["stances"].size(), 13u);
   // The written scenario is itself valid.
@@ -127,6 +144,33 @@ TEST(Cli, CLI_004_SamplesListAndPrint) {
   EXPECT_EQ(one.status, 0);
   EXPECT_EQ(nlohmann::json::parse(one.out)["name"], "ridge");
   EXPECT_EQ(Polystance("samples nope").status, 2);
+}
+
+TEST(Cli, CLI_006_QpSolvesReportsAndRejects) {
+  const std::string data = kSource + "/../shared/data/qp/";
+  for (const char* backend : {"ipm", "active-set"}) {
+    const CliRun run = Polystance("qp " + data + "mpc/LIPMWALK0.qps --backend " + backend);
+    ASSERT_EQ(run.status, 0) << backend << run.err;
+    const auto out = nlohmann::json::parse(run.out);
+    EXPECT_EQ(out["status"], "solved") << backend;
+    for (const char* field : {"objective", "primal_residual", "dual_residual", "duality_gap", "iterations", "time_ms"})
+      EXPECT_TRUE(out.contains(field)) << backend << " " << field;
+    EXPECT_LE(out["primal_residual"].get<double>(), 1e-6);
+  }
+  const auto dir = std::filesystem::temp_directory_path() / ("polystance_qps_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "infeasible.qps") << "NAME INF\nROWS\n N obj\n G r1\n L r2\nCOLUMNS\n x obj 1 r1 1\n x r2 1\n"
+                                            "RHS\n rhs r1 2 r2 1\nENDATA\n";
+  const CliRun infeasible = Polystance("qp " + (dir / "infeasible.qps").string());
+  EXPECT_EQ(infeasible.status, 0) << infeasible.err;  // a mathematical outcome, not an error
+  EXPECT_EQ(nlohmann::json::parse(infeasible.out)["status"], "primal_infeasible");
+  std::ofstream(dir / "broken.qps") << "NAME B\nROWS\n N obj\nCOLUMNS\n x obj notanumber\nENDATA\n";
+  const CliRun broken = Polystance("qp " + (dir / "broken.qps").string());
+  EXPECT_EQ(broken.status, 2);
+  EXPECT_NE(broken.err.find(":5"), std::string::npos) << broken.err;  // names line 5
+  EXPECT_EQ(Polystance("qp /nonexistent.qps").status, 2);
+  EXPECT_EQ(Polystance("qp " + data + "mpc/LIPMWALK0.qps --backend simplex").status, 2);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, CLI_005_PolyhedronJsonMeshAndErrors) {

@@ -28,14 +28,8 @@ Plan LoadPlan(const std::string& name) {
     const RobustPolyhedron p = ComputeRobustPolyhedron(plan.scenario, i);
     const auto& inner = p.projection.inner;
     EXPECT_FALSE(inner.halfspaces.empty()) << name << " stance " << i;
-    RowMatrix3 h(static_cast<int>(inner.halfspaces.size()), 3);
-    Eigen::VectorXd b(h.rows());
-    for (int k = 0; k < h.rows(); ++k) {
-      h.row(k) << inner.halfspaces[k].normal.x, inner.halfspaces[k].normal.y, inner.halfspaces[k].normal.z;
-      b[k] = inner.halfspaces[k].offset;
-    }
-    StanceConstraints s = MakeStanceConstraints(h, b, plan.scenario.AccelerationPolytopeOf(i));
-    for (const auto& v : inner.vertices) s.p_vertices.emplace_back(v.x, v.y, v.z);
+    if (inner.halfspaces.empty()) return plan;
+    StanceConstraints s = StanceConstraintsFromPolytope(inner, plan.scenario.AccelerationPolytopeOf(i));
     plan.stances.push_back(std::move(s));
     plan.actions.push_back(plan.scenario.stances[i].action);
   }

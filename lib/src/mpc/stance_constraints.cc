@@ -161,6 +161,21 @@ HRep3 ConvexHullHRep(const std::vector<Vec3>& vertices, double tol) {
   return out;
 }
 
+StanceConstraints StanceConstraintsFromPolytope(const geometry::Polytope3d& polytope, const AccelerationPolytope& g,
+                                                double tol) {
+  if (polytope.halfspaces.empty()) throw std::invalid_argument("polytope: has no halfspace (empty polyhedron)");
+  RowMatrix3 h(static_cast<int>(polytope.halfspaces.size()), 3);
+  Eigen::VectorXd b(h.rows());
+  for (int k = 0; k < h.rows(); ++k) {
+    const auto& hs = polytope.halfspaces[k];
+    h.row(k) << hs.normal.x, hs.normal.y, hs.normal.z;
+    b[k] = hs.offset;
+  }
+  StanceConstraints s = MakeStanceConstraints(h, b, g, tol);
+  for (const auto& v : polytope.vertices) s.p_vertices.emplace_back(v.x, v.y, v.z);
+  return s;
+}
+
 StanceConstraints MakeStanceConstraints(const RowMatrix3& h_p, const Eigen::VectorXd& b_p,
                                         const AccelerationPolytope& g, double tol) {
   const HRep3 rep = ConvexHullHRep(g.vertices(), tol);

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "polystance/core/acceleration_polytope.h"
+#include "polystance/geometry/polytope_3.h"
 #include "polystance/core/types.h"
 
 namespace polystance::mpc {
@@ -52,6 +53,12 @@ HRep3 ConvexHullHRep(const std::vector<Vec3>& vertices, double tol = 1e-9);
 /// Stance constraints from a CoM polyhedron H-representation and G's vertices.
 StanceConstraints MakeStanceConstraints(const RowMatrix3& h_p, const Eigen::VectorXd& b_p,
                                         const AccelerationPolytope& g, double tol = 1e-9);
+
+/// Stance constraints from a CoM polyhedron given as a polytope (e.g. the robust inner polyhedron
+/// of the stability module): its halfspaces become H_P c ≤ b_P and its vertices p_vertices.
+/// Throws std::invalid_argument ("polytope: …") when it has no halfspace.
+StanceConstraints StanceConstraintsFromPolytope(const geometry::Polytope3d& polytope, const AccelerationPolytope& g,
+                                                double tol = 1e-9);
 
 /// The box lo ≤ x ≤ hi as 6 unit halfspaces (−x, +x, −y, +y, −z, +z).
 void BoxHRep(const Vec3& lo, const Vec3& hi, RowMatrix3* h, Eigen::VectorXd* b);

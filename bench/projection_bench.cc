@@ -1,0 +1,120 @@
+// Robust-polyhedron benchmark (issue 3): the stabiliplus-like set (sample wall_push) at three
+// precisions, the paper's scenarios per stance, and a sweep over random contact sets that counts
+// every outcome. Run: build/release/bench/projection_bench [--benchmark_filter=...]
+//   POLYSTANCE_SWEEP=N sets the number of random contact sets (default 1000; 0 skips the sweep).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <random>
+
+#include "polystance/core/samples.h"
+#include "polystance/core/scenario_io.h"
+#include "polystance/stability/robust_polyhedron.h"
+
+namespace polystance {
+namespace {
+
+Scenario Sample(const char* name) { return *LoadScenarioFromString(SampleScenarioText(name)).scenario; }
+
+void WallPush(benchmark::State& state) {
+  const Scenario s = Sample("wall_push");
+  RobustPolyhedronOptions options;
+  options.projection.precision = std::pow(10.0, -static_cast<double>(state.range(0)));
+  RobustPolyhedron r;
+  for (auto _ : state) {
+    r = ComputeRobustPolyhedron(s, 0, options);
+    benchmark::DoNotOptimize(r.projection.inner_volume);
+  }
+  state.counters["iterations"] = r.projection.iterations;
+  state.counters["lps"] = r.projection.support_queries;
+  state.counters["pivots_per_lp"] = static_cast<double>(r.lp_iterations) / r.projection.support_queries;
+  state.counters["inner_vertices"] = static_cast<double>(r.projection.inner.vertices.size());
+  state.counters["gap_m3"] = r.projection.gap_volume;
+  state.counters["ok"] = r.status() == ProjectionStatus::kOk;
+  state.SetLabel(ToString(r.status()));
+}
+BENCHMARK(WallPush)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// Cold start per LP (the baseline of the warm-start ratio, same process).
+void WallPushColdLps(benchmark::State& state) {
+  const Scenario s = Sample("wall_push");
+  RobustPolyhedronOptions options;
+  options.projection.precision = 1e-3;
+  options.warm_start = false;
+  RobustPolyhedron r;
+  for (auto _ : state) r = ComputeRobustPolyhedron(s, 0, options);
+  state.counters["lps"] = r.projection.support_queries;
+  state.counters["pivots_per_lp"] = static_cast<double>(r.lp_iterations) / r.projection.support_queries;
+}
+BENCHMARK(WallPushColdLps)->Unit(benchmark::kMillisecond);
+
+void PaperStances(benchmark::State& state, const char* name) {
+  const Scenario s = Sample(name);
+  const std::size_t stance = static_cast<std::size_t>(state.range(0));
+  RobustPolyhedron r;
+  for (auto _ : state) r = ComputeRobustPolyhedron(s, stance, {});
+  state.counters["lps"] = r.projection.support_queries;
+  state.counters["inner_vertices"] = static_cast<double>(r.projection.inner.vertices.size());
+  state.SetLabel(s.stances[stance].name + " " + ToString(r.status()));
+}
+BENCHMARK_CAPTURE(PaperStances, ridge, "ridge")->DenseRange(0, 8)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperStances, stairs_handrail, "stairs_handrail")->DenseRange(0, 12)->Unit(benchmark::kMillisecond);
+
+// Random contact sets: 2–5 point or surface contacts, random normals within 60° of vertical,
+// μ in [0.2, 1.2], optional force bounds, G a random symmetric set; counts each outcome.
+void RandomSweep() {
+  const char* env = std::getenv("POLYSTANCE_SWEEP");
+  const int count = env ? std::atoi(env) : 1000;
+  if (count <= 0) return;
+  std::mt19937 rng(20261214);
+  std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
+  std::map<std::string, int> outcomes;
+  double total_ms = 0;
+  for (int n = 0; n < count; ++n) {
+    Scenario s;
+    s.name = "random";
+    s.mass = 20 + 60 * unit(rng);
+    s.friction_sides = 4 + static_cast<int>(12 * unit(rng));
+    s.com_box = ComBox(Vec3(-2, -2, 0), Vec3(2, 2, 2));
+    const double a = 0.6 * unit(rng);
+    s.acceleration_polytope = AccelerationPolytope({Vec3(a, 0, 0), Vec3(-a, 0, 0), Vec3(0, a, 0), Vec3(0, -a, 0),
+                                                    Vec3(0, 0, a * unit(rng)), Vec3(0, 0, -a * unit(rng))});
+    Stance stance{"s", {}, StanceAction::kInitial, std::nullopt};
+    const int contacts = 2 + static_cast<int>(4 * unit(rng));
+    for (int c = 0; c < contacts; ++c) {
+      Vec3 normal(0.8 * u(rng), 0.8 * u(rng), 1.0);
+      const Vec3 position(0.6 * u(rng), 0.6 * u(rng), 0.3 * unit(rng));
+      NormalForceBounds bounds;
+      if (unit(rng) < 0.3) bounds.max = 100 + 900 * unit(rng);
+      if (unit(rng) < 0.1) bounds.min = 5 * unit(rng);
+      const std::string name = "c" + std::to_string(c);
+      const double mu = 0.2 + unit(rng);
+      stance.contacts.push_back(unit(rng) < 0.5
+                                    ? Contact::Point(name, position, FrameFromNormal(normal), mu, bounds)
+                                    : Contact::Surface(name, position, FrameFromNormal(normal),
+                                                       {0.02 + 0.1 * unit(rng), 0.02 + 0.06 * unit(rng)}, mu, bounds));
+    }
+    s.stances = {stance};
+    RobustPolyhedronOptions options;
+    options.projection.precision = 1e-3;
+    const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, options);
+    total_ms += r.time_ms;
+    ++outcomes[ToString(r.status())];
+  }
+  std::printf("random contact sets: %d, mean %.2f ms each; outcomes:", count, total_ms / count);
+  for (const auto& [status, n] : outcomes) std::printf(" %s %d", status.c_str(), n);
+  std::printf("\n");
+}
+
+}  // namespace
+}  // namespace polystance
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  polystance::RandomSweep();
+  benchmark::Shutdown();
+  return 0;
+}
