@@ -10,35 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "polystance/testing/cli_runner.h"
+
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
+using polystance::testing::CliRun;
+using polystance::testing::ReadAll;
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Runs `polystance ARGS` through the shell, capturing stdout, stderr and the exit status.
-CliRun Polystance(const std::string& args) {
-  static int counter = 0;
-  const auto dir = std::filesystem::temp_directory_path() / ("polystance_cli_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto out = dir / ("out" + std::to_string(counter));
-  const auto err = dir / ("err" + std::to_string(counter++));
-  const std::string command = std::string(POLYSTANCE_CLI) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int raw = std::system(command.c_str());
-  CliRun run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  run.out = ReadAll(out);
-  run.err = ReadAll(err);
-  return run;
-}
+CliRun Polystance(const std::string& args) { return polystance::testing::RunCli(POLYSTANCE_CLI, args); }
 
 const std::string kSource = POLYSTANCE_SOURCE_DIR;
 

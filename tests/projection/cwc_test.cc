@@ -12,26 +12,13 @@
 #include "polystance/stability/robust_lp.h"
 #include "polystance/stability/robust_model.h"
 #include "polystance/stability/robust_polyhedron.h"
+#include "polystance/testing/scenario_builders.h"
 
 namespace polystance {
 namespace {
 
-Scenario Sample(const std::string& name) { return *LoadScenarioFromString(SampleScenarioText(name)).scenario; }
-
-// Flat horizontal square [−h, h]² at z = 0, four point contacts, friction μ, G = conv{±a e_x, ±a e_y}.
-Scenario FlatSquare(double h, double mu, double a, const Vec3& box_min, const Vec3& box_max) {
-  Scenario s;
-  s.name = "flat";
-  s.mass = 58.0;
-  s.com_box = ComBox(box_min, box_max);
-  s.acceleration_polytope = AccelerationPolytope({Vec3(a, 0, 0), Vec3(-a, 0, 0), Vec3(0, a, 0), Vec3(0, -a, 0)});
-  Stance stance{"square", {}, StanceAction::kInitial, std::nullopt};
-  int i = 0;
-  for (const auto& [x, y] : {std::pair{-h, -h}, {h, -h}, {h, h}, {-h, h}})
-    stance.contacts.push_back(Contact::Point("c" + std::to_string(i++), Vec3(x, y, 0), Mat3::Identity(), mu));
-  s.stances = {stance};
-  return s;
-}
+using testing::FlatSquare;
+using testing::Sample;
 
 // Every stance of the sample with the force-bounded contacts (the hands) removed; stances left
 // without contacts are dropped.

@@ -14,37 +14,15 @@
 #include "polystance/core/samples.h"
 #include "polystance/core/scenario_io.h"
 #include "polystance/stability/robust_model.h"
+#include "polystance/testing/cli_runner.h"
 
 namespace polystance {
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
+using testing::CliRun;
+using testing::ReadAll;
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-CliRun Polystance(const std::string& args) {
-  static int counter = 0;
-  const auto dir = std::filesystem::temp_directory_path() / ("polystance_robust_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto out = dir / ("out" + std::to_string(counter));
-  const auto err = dir / ("err" + std::to_string(counter++));
-  const std::string command =
-      std::string(POLYSTANCE_CLI) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int raw = std::system(command.c_str());
-  CliRun run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  run.out = ReadAll(out);
-  run.err = ReadAll(err);
-  return run;
-}
+CliRun Polystance(const std::string& args) { return testing::RunCli(POLYSTANCE_CLI, args); }
 
 Vec3 ToVec3(const nlohmann::json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
 
