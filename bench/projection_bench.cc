@@ -102,6 +102,10 @@ void RandomSweep() {
     const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, options);
     total_ms += r.time_ms;
     ++outcomes[ToString(r.status())];
+    if (r.status() == ProjectionStatus::kNumericalFailure || r.status() == ProjectionStatus::kIterationLimit)
+      std::printf("random set %d: %s: %s (%d queries, %d failed)\n%s\n", n, ToString(r.status()),
+                  r.projection.message.c_str(), r.projection.support_queries, r.projection.failed_queries,
+                  ScenarioToJson(s).dump().c_str());
   }
   std::printf("random contact sets: %d, mean %.2f ms each; outcomes:", count, total_ms / count);
   for (const auto& [status, n] : outcomes) std::printf(" %s %d", status.c_str(), n);

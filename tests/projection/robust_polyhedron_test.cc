@@ -193,5 +193,31 @@ TEST(RobustPolyhedron, RPH_004_TranslationRotationAndMassInvariance) {
   EXPECT_NEAR(ComputeRobustPolyhedron(flat, 0, o).projection.inner_volume, v58, 1e-9);
 }
 
+TEST(RobustPolyhedron, RPH_005_RegressionStalledPhaseOneOfTheSupportLp) {
+  // Found by the random sweep of bench/projection_bench: the first support LP stalled for 100000
+  // degenerate phase-1 pivots under Harris' ratio test.
+  const auto loaded = LoadScenarioFromFile(std::string(POLYSTANCE_SOURCE_DIR) +
+                                           "/tests/data/regressions/stalled_phase1_three_surfaces.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.ProblemReport();
+  const Scenario& s = *loaded.scenario;
+  RobustPolyhedronOptions o;
+  o.projection.precision = 1e-2;
+  const auto r = ComputeRobustPolyhedron(s, 0, o);
+  ASSERT_EQ(r.status(), ProjectionStatus::kOk) << r.projection.message;
+  EXPECT_EQ(r.projection.failed_queries, 0);
+  RobustLp lp(RobustModel(s, s.stances[0]));
+  const Vec3 centroid = [&] {
+    Vec3 sum = Vec3::Zero();
+    for (const auto& v : r.projection.inner.vertices) sum += geometry::ToEigen(v);
+    return Vec3(sum / static_cast<double>(r.projection.inner.vertices.size()));
+  }();
+  for (std::size_t k = 0; k < r.projection.inner.vertices.size(); k += 7) {  // points just inside I
+    const Vec3 c = centroid + (1.0 - 1e-6) * (geometry::ToEigen(r.projection.inner.vertices[k]) - centroid);
+    const auto check = lp.Check(c, false);
+    EXPECT_TRUE(check.robust) << c.transpose();
+    EXPECT_TRUE(check.witness_check.ok(1e-9));
+  }
+}
+
 }  // namespace
 }  // namespace polystance

@@ -9,6 +9,26 @@
 namespace polystance {
 namespace {
 
+// Solves; when the solve hits the iteration cap with Harris' ratio test, re-solves once from a
+// cold start with the textbook ratio test. Long degenerate stalls of the composite phase 1 were
+// seen on random contact sets (regression RPH-005): Harris' choice among near-ties defeats Bland's
+// smallest-index rule there, the textbook test ends in a few hundred pivots. `iterations` in the
+// summary counts both solves.
+LpStatus SolveWithStallFallback(Simplex<double>& lp, const Simplex<double>::Options& options,
+                                Simplex<double>::Summary* summary) {
+  LpStatus status = lp.Solve(summary);
+  if (status != LpStatus::kIterationLimit || !options.harris_ratio_test) return status;
+  const int stalled = summary->iterations;
+  Simplex<double>::Options textbook = options;
+  textbook.harris_ratio_test = false;
+  lp.set_options(textbook);
+  lp.ResetBasis();
+  status = lp.Solve(summary);
+  lp.set_options(options);
+  summary->iterations += stalled;
+  return status;
+}
+
 // [w]× c = w × c.
 Mat3 CrossMatrix(const Vec3& w) {
   Mat3 m;
@@ -113,7 +133,7 @@ SupportResult RobustLp::Support(const Vec3& direction) {
   objective.head<3>() = -direction / direction.cwiseAbs().maxCoeff();
   support_.SetObjective(objective);
   SupportResult out;
-  out.status = support_.Solve(&support_summary_);
+  out.status = SolveWithStallFallback(support_, options_, &support_summary_);
   out.iterations = support_summary_.iterations;
   out.warm_start = support_summary_.warm_start;
   if (out.status == LpStatus::kOptimal) {
@@ -135,7 +155,7 @@ RobustnessResult RobustLp::Check(const Vec3& com, bool with_margin) {
   } else {
     for (int a = 0; a < 3; ++a) membership_.SetVariableBounds(a, scaled[a], scaled[a]);
   }
-  out.lp_status = membership_.Solve(&membership_summary_);
+  out.lp_status = SolveWithStallFallback(membership_, options_, &membership_summary_);
   out.iterations = membership_summary_.iterations;
   const RobustLpLayout layout = LayoutOf(model_, RobustLpKind::kMembership);
   const std::size_t v = model_.num_vertices(), p = model_.num_points();
@@ -185,7 +205,7 @@ RobustnessResult RobustLp::Check(const Vec3& com, bool with_margin) {
     } else {
       for (int a = 0; a < 3; ++a) margin_.SetVariableBounds(a, scaled[a], scaled[a]);
     }
-    out.margin_status = margin_.Solve(&margin_summary_);
+    out.margin_status = SolveWithStallFallback(margin_, options_, &margin_summary_);
     out.iterations += margin_summary_.iterations;
     const Eigen::Index t = LayoutOf(model_, RobustLpKind::kMargin).margin_column;
     if (out.margin_status == LpStatus::kOptimal) {
