@@ -318,6 +318,14 @@ INSTANTIATE_TEST_SUITE_P(SCN_019_Files, MalformedScenario, ::testing::ValuesIn(R
 
 TEST(ScenarioLoader, SCN_019_ManifestCoversAtLeast25Files) { EXPECT_GE(ReadManifest().size(), 25u); }
 
+TEST(ScenarioLoader, SCN_019_RegressionEmptyKeyHasAPath) {
+  // Found by the scenario fuzzer: an empty key gave a problem with an empty path.
+  const auto result = LoadScenarioFromString(R"({"": 58, "mass": 60})");
+  EXPECT_TRUE(FailsAt(result, "\"\"", "unknown field"));
+  for (const auto& p : result.problems) EXPECT_FALSE(p.path.empty()) << p.reason;
+  EXPECT_TRUE(FailsAt(LoadScenarioFromString(R"({"com_box": {"": 1}})"), "com_box.\"\"", "unknown field"));
+}
+
 TEST(ScenarioLoader, SCN_019_MissingFileIsAnIoError) {
   const auto result = LoadScenarioFromFile("/nonexistent/scenario.json");
   EXPECT_EQ(result.status, ScenarioLoadStatus::kIoError);

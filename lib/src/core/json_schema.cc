@@ -72,7 +72,9 @@ constexpr int kMaxDepth = 64;  // deeper instances are reported, not recursed in
 }  // namespace
 
 std::string JsonPathMember(const std::string& parent, const std::string& member) {
-  return parent == "(document)" || parent.empty() ? member : parent + "." + member;
+  // An empty key is written "" so that every path names something (found by fuzzing).
+  const std::string name = member.empty() ? "\"\"" : member;
+  return parent == "(document)" || parent.empty() ? name : parent + "." + name;
 }
 
 std::string JsonPathIndex(const std::string& parent, std::size_t index) {
