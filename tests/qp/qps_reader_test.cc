@@ -179,3 +179,21 @@ TEST(QpsReader, QPS_004_EverySharedFileParses) {
 
 }  // namespace
 }  // namespace polystance
+
+namespace polystance {
+namespace {
+
+TEST(QpsReader, QPS_003_RegressionInfiniteObjectiveConstant) {
+  // Found by the qps fuzzer: an overflowing RHS on the objective row became r = inf.
+  const std::string text = "NAME BAD\nROWS\n N c\nCOLUMNS\n x c 1\nRHS\n rhs c -1e3099\nENDATA\n";
+  try {
+    ParseQps(text, "t.qps");
+    FAIL() << "an infinite objective constant was accepted";
+  } catch (const QpsParseError& e) {
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_NE(std::string(e.what()).find("infinite objective constant"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace polystance

@@ -172,7 +172,10 @@ struct Parser {
         range_set[row] = true;
         ranges[row] = value;
       } else if (row == -1) {
-        problem.r = -value;  // the objective constant is the negated RHS of the objective row
+        // The objective constant is the negated RHS of the objective row; it must be finite (an
+        // overflowing 1e3099 reached ValidateQpProblem as r = inf: found by fuzzing).
+        if (!std::isfinite(value)) Fail("infinite objective constant in RHS");
+        problem.r = -value;
       } else if (row >= 0) {
         if (rhs_set[row]) Fail("duplicate RHS entry for row '" + t[k] + "'");
         rhs_set[row] = true;
