@@ -203,6 +203,22 @@ void MapStageRows(FormulationQp* f, const std::vector<std::vector<int>>& columns
 
 }  // namespace
 
+// Both formulations end alike: A from its triplets, zero q and row bounds (values are written per
+// candidate), free variables, and the map from stage rows to their columns.
+void FinishPattern(int m, int n, const std::vector<Eigen::Triplet<double, int>>& trip,
+                   const std::vector<std::vector<int>>& columns_of_row, FormulationQp* f) {
+  QpProblem& p = f->problem;
+  p.A.resize(m, n);
+  p.A.setFromTriplets(trip.begin(), trip.end());
+  p.A.makeCompressed();
+  p.q = Eigen::VectorXd::Zero(n);
+  p.l = Eigen::VectorXd::Zero(m);
+  p.u = Eigen::VectorXd::Zero(m);
+  p.lb = Eigen::VectorXd::Constant(n, -kInf);
+  p.ub = Eigen::VectorXd::Constant(n, kInf);
+  MapStageRows(f, columns_of_row);
+}
+
 /// Builds the sparse formulation (MPC-009): z = (u_0, x_1, u_1, x_2, …, u_{K−1}, x_K), u_k at
 /// 12k, x_{k+1} at 12k + 3; rows: 9K dynamics equalities, then per step k = 1..K m_P rows on c_k
 /// and m_G rows on c̈_k.
@@ -249,15 +265,7 @@ std::unique_ptr<FormulationQp> BuildSparse(const MpcWorkspace& w, const MpcOptio
       columns_of_row.push_back(cols);
     }
   }
-  p.A.resize(m, n);
-  p.A.setFromTriplets(trip.begin(), trip.end());
-  p.A.makeCompressed();
-  p.q = Eigen::VectorXd::Zero(n);
-  p.l = Eigen::VectorXd::Zero(m);
-  p.u = Eigen::VectorXd::Zero(m);
-  p.lb = Eigen::VectorXd::Constant(n, -kInf);
-  p.ub = Eigen::VectorXd::Constant(n, kInf);
-  MapStageRows(f.get(), columns_of_row);
+  FinishPattern(m, n, trip, columns_of_row, f.get());
   return f;
 }
 
@@ -291,15 +299,7 @@ std::unique_ptr<FormulationQp> BuildCondensed(const MpcWorkspace& w, const MpcOp
       columns_of_row.push_back(cols);
     }
   }
-  p.A.resize(m, n);
-  p.A.setFromTriplets(trip.begin(), trip.end());
-  p.A.makeCompressed();
-  p.q = Eigen::VectorXd::Zero(n);
-  p.l = Eigen::VectorXd::Zero(m);
-  p.u = Eigen::VectorXd::Zero(m);
-  p.lb = Eigen::VectorXd::Constant(n, -kInf);
-  p.ub = Eigen::VectorXd::Constant(n, kInf);
-  MapStageRows(f.get(), columns_of_row);
+  FinishPattern(m, n, trip, columns_of_row, f.get());
   return f;
 }
 
