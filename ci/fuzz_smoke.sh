@@ -4,8 +4,8 @@
 # sanitizer report, a timeout or an out-of-memory fails. Findings land in build/fuzz/artifacts/.
 source "$(dirname "$0")/common.sh"
 FUZZ_SECONDS="${FUZZ_SECONDS:-30}"
-# A pinned seed keeps the CI run reproducible; set FUZZ_SEED=0 for a random one. Seed 1 finds the
-# open LP finding of tests/data/known_findings/README.md within 30 s (not fixed yet, see there).
+# A pinned seed keeps the run close to reproducible (a time budget still depends on machine speed);
+# set FUZZ_SEED=0 for a random one.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 step "configure (fuzz)"
@@ -25,7 +25,7 @@ for source in fuzz/*_fuzzer.cc; do
   scratch="$(mktemp -d)"
   cp -r "$corpus"/. "$scratch"/
   step "fuzz $fuzzer for ${FUZZ_SECONDS}s"
-  "$binary" -seed="${FUZZ_SEED:-2}" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$binary" -seed="${FUZZ_SEED:-1}" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
             -artifact_prefix="$artifacts/${name}-" "$scratch" 2>&1 | tail -n 15
   rc=${PIPESTATUS[0]}
   rm -rf "$scratch"

@@ -1,8 +1,9 @@
 // Fuzzes Simplex<double> on small LPs decoded from bytes (spec/lp.md LP-015). Sizes are capped
 // (m ≤ 4, n ≤ 7); non-finite input is rejected early (and must be refused by the contract check).
-// Every verdict must carry evidence that checks against the data, a warm re-solve after an
-// objective change must agree with a cold solve, and with all bounds finite the optimum must
-// equal the brute-force vertex enumeration.
+// Every verdict must carry evidence that checks against the data (an infeasible verdict a Farkas
+// certificate valid at LP-008's threshold), a warm re-solve after an objective change must agree
+// with a cold solve (on raw data: both carry optimality evidence), and with all bounds finite the
+// optimum must equal the brute-force vertex enumeration.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -119,7 +120,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       Require(polystance::CheckOptimality(p, s.x, s.y).ok(tol));
       break;
     case LpStatus::kInfeasible:
-      Require(polystance::CheckFarkasCertificate(p, s.farkas).valid(1e-12));
+      Require(polystance::CheckFarkasCertificate(p, s.farkas).valid(1e-9));
       break;
     case LpStatus::kUnbounded:
       Require(polystance::CheckUnboundedRay(p, s.ray).valid(1e-9));
@@ -154,7 +155,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     cold_solver.Load(q);
     Solver::Summary cold;
     const LpStatus cs = cold_solver.Solve(&cold);
-    if (ws == LpStatus::kOptimal || cs == LpStatus::kOptimal) {
+    if (raw) {
+      // Raw data can be ill-conditioned: a data change of 1e−10 relative may move the optimum far
+      // (corpus regression_warm_cold_ill_conditioned), so two tolerance-optimal answers may differ.
+      // Each must still carry its own evidence.
+      for (const auto* r : {&warm, &cold}) {
+        if (r->status == LpStatus::kOptimal) Require(polystance::CheckOptimality(q, r->x, r->y).ok(tol));
+      }
+    } else if (ws == LpStatus::kOptimal || cs == LpStatus::kOptimal) {
       Require(ws == cs);
       Require(std::abs(warm.objective - cold.objective) <= tol * (1.0 + std::abs(cold.objective)) * 10);
     }

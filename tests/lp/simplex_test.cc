@@ -147,6 +147,54 @@ TEST(Simplex, LP_002_LP_007_FreeAndNegativeBoundedVariables) {
   EXPECT_NEAR(s.x[0], -4.0, 1e-12);
 }
 
+// The residual is judged per row against the row's own terms (LP-007): a large row with a residual
+// of 2e−6 is nearly satisfied, a row of magnitude 1e−6 with a residual of 1e−12 is not.
+TEST(Certificates, LP_007_ResidualIsRelativeToEachRow) {
+  Eigen::MatrixXd big(1, 2);
+  big << 1e4, 1e4;
+  const Lp p = MakeLp(big, Eigen::VectorXd::Constant(1, 2e-6), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                      Eigen::Vector2d::Constant(kInf));
+  EXPECT_NEAR(CheckOptimality(p, Eigen::VectorXd(Eigen::VectorXd::Zero(2)), Eigen::VectorXd(Eigen::VectorXd::Zero(1))).primal_residual,
+              2e-6 / (2e-6 + 1e4), 1e-20);
+  Eigen::MatrixXd small(1, 1);
+  small << 1e-6;
+  const Lp q = MakeLp(small, Eigen::VectorXd::Constant(1, 1e-6), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1),
+                      Eigen::VectorXd::Constant(1, kInf));
+  const Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 1.0 + 1e-6);
+  EXPECT_GT(CheckOptimality(q, x, Eigen::VectorXd(Eigen::VectorXd::Zero(1))).primal_residual, 1e-7);
+}
+
+// Found by the fuzzer (corpus regression_large_duals_gap): three nearly equal rows make the only
+// feasible point x = (0, 1) and the duals ~1e18; the duality gap is judged against the terms of
+// g(y), so the rounding of those duals does not pass for a wrong answer.
+TEST(SimplexRegression, LP_007_LargeDualsOfAnIllConditionedBasis) {
+  const double a = -1.8325506472120096e-06;
+  Eigen::MatrixXd m(3, 2);
+  m << a, a, a, a, -1.832550654317437e-06, a;
+  const Lp p = MakeLp(m, Eigen::Vector3d(a, a, a), Eigen::Vector2d(-7870.745098039215, a), Eigen::Vector2d::Zero(),
+                      Eigen::Vector2d::Constant(kInf));
+  const auto s = SolveCold(p);
+  ASSERT_EQ(s.status, LpStatus::kOptimal) << s.FullReport();
+  EXPECT_NEAR(s.x[0], 0.0, 1e-9);
+  EXPECT_NEAR(s.x[1], 1.0, 1e-9);
+  const auto check = CheckOptimality(p, s.x, s.y);
+  EXPECT_TRUE(check.ok(1e-9)) << check.primal_residual << " " << check.dual_infeasibility << " " << check.duality_gap;
+}
+
+// The slope is judged against its own terms (LP-009): descending along a column whose cost is 1e−12
+// of the largest cost is still a descent, at any scale of c.
+TEST(Certificates, LP_009_SlopeIsRelativeToItsTerms) {
+  Eigen::MatrixXd a(1, 2);
+  a << 0, 1;
+  const Lp p = MakeLp(a, Eigen::VectorXd::Zero(1), Eigen::Vector2d(-1e-6, 1e6), Eigen::Vector2d::Zero(),
+                      Eigen::Vector2d::Constant(kInf));
+  const auto check = CheckUnboundedRay(p, Eigen::VectorXd(Eigen::Vector2d(1, 0)));
+  EXPECT_DOUBLE_EQ(check.slope, -1.0);
+  EXPECT_TRUE(check.valid(1e-9));
+  // Along (1, 1e−12) the two cost terms cancel: no descent.
+  EXPECT_FALSE(CheckUnboundedRay(p, Eigen::VectorXd(Eigen::Vector2d(1, 1e-12))).valid(1e-9));
+}
+
 TEST(Simplex, LP_002_NoRowsAndFixedVariables) {
   Lp p = MakeLp(Eigen::MatrixXd(0, 3), Eigen::VectorXd(0), Eigen::Vector3d(1, -1, 4), Eigen::Vector3d(0, 0, 2),
                 Eigen::Vector3d(1, 1, 2));
@@ -177,7 +225,9 @@ TEST(Simplex, LP_005_BealeCyclesWithoutAntiCyclingAndSolvesWithIt) {
     ASSERT_EQ(fixed.Solve(&s), LpStatus::kOptimal) << s.FullReport();
     ExpectOptimalEvidence(p, s);
     EXPECT_NEAR(s.objective, -1.25, 1e-12);
-    if (!harris) EXPECT_GT(s.bland_pivots, 0) << "the textbook rule needs the fallback here";
+    if (!harris) {
+      EXPECT_GT(s.bland_pivots, 0) << "the textbook rule needs the fallback here";
+    }
   }
   Solver::Options bland;
   bland.pricing = Solver::Pricing::kBland;
@@ -243,6 +293,69 @@ TEST(Simplex, LP_008_InfeasibleBoxesAndRandom) {
     const auto r = SolveCold(q);
     ASSERT_EQ(r.status, LpStatus::kInfeasible) << "trial " << trial;
     EXPECT_TRUE(CheckFarkasCertificate(q, r.farkas).valid(1e-9)) << "trial " << trial;
+  }
+}
+
+// The relative gap is measured against the terms it is summed from, so scaling the whole problem
+// (here by 1e−6 and 1e+6) leaves it unchanged and a certificate on small data is judged like one on
+// unit data.
+TEST(Simplex, LP_008_RelativeGapIsScaleInvariant) {
+  Eigen::MatrixXd a(2, 2);
+  a << 1, 1, 1, -1;
+  const Lp p = MakeLp(a, Eigen::Vector2d(3, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones());
+  const auto s = SolveCold(p);
+  ASSERT_EQ(s.status, LpStatus::kInfeasible);
+  const auto unit = CheckFarkasCertificate(p, s.farkas);
+  for (double scale : {1e-6, 1e6, 1e-200}) {
+    Lp q = p;
+    q.A *= scale;
+    q.b *= scale;
+    const auto scaled = CheckFarkasCertificate(q, s.farkas);
+    EXPECT_NEAR(scaled.relative_gap, unit.relative_gap, 1e-12 * unit.relative_gap) << scale;
+    EXPECT_TRUE(scaled.valid(1e-9)) << scale;
+  }
+}
+
+// Found by the fuzzer (corpus regression_farkas_small_scale_*): rows of magnitude 1.8e−6 ask
+// x = 1 and x = 0.9999999089; the certificate's gap 1.7e−13 is 9e−8 of its terms, a valid proof
+// that an absolute floor of 1 in the normalisation used to reject.
+TEST(SimplexRegression, LP_008_SmallScaleInfeasibilityIsCertified) {
+  const double a2 = -1.8325506472120096e-06;
+  Eigen::MatrixXd a(4, 1);
+  a << -1.8325506472119698e-06, a2, a2, a2;
+  const Lp p = MakeLp(a, Eigen::Vector4d(-1.8325504802344667e-06, a2, a2, a2), Eigen::VectorXd::Constant(1, a2),
+                      Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, kInf));
+  const auto s = SolveCold(p);
+  ASSERT_EQ(s.status, LpStatus::kInfeasible) << s.FullReport();
+  const auto check = CheckFarkasCertificate(p, s.farkas);
+  EXPECT_TRUE(check.valid(1e-9)) << check.gap << " " << check.relative_gap;
+  EXPECT_GT(check.relative_gap, 1e-8);
+}
+
+// Found by the fuzzer (corpus regression_farkas_uncertified): x₁ + x₂ = 1 and
+// x₁ + (1 − 1.6e−8)x₂ = 1 + 6e−13, x ≥ 0, is infeasible, but a 6e−13 relative change of b makes it
+// feasible; the only certificate has a gap at rounding level, so no verdict is given.
+TEST(SimplexRegression, LP_008_UncertifiedInfeasibilityIsANumericalFailure) {
+  const double a = -1.8325506472120096e-06;
+  Eigen::MatrixXd m(2, 2);
+  m << a, a, a, -1.8325506187903002e-06;
+  const Lp p = MakeLp(m, Eigen::Vector2d(a, -1.8325506472131076e-06), Eigen::Vector2d(1.8325506445751995e-06, a),
+                      Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(kInf));
+  for (const bool harris : {false, true}) {
+    Solver::Options options;
+    options.harris_ratio_test = harris;
+    Solver solver(options);
+    solver.Load(p);
+    Solver::Summary s;
+    const LpStatus status = solver.Solve(&s);
+    if (status == LpStatus::kInfeasible) {
+      EXPECT_TRUE(CheckFarkasCertificate(p, s.farkas).valid(1e-9)) << s.FullReport();
+    } else if (status == LpStatus::kOptimal) {
+      EXPECT_TRUE(CheckOptimality(p, s.x, s.y).ok(1e-9)) << s.FullReport();
+    } else {
+      EXPECT_EQ(status, LpStatus::kNumericalFailure) << s.FullReport();
+      EXPECT_NE(s.message.find("not certified"), std::string::npos) << s.message;
+    }
   }
 }
 
@@ -402,7 +515,9 @@ TEST(Simplex, LP_003_RefactorizationScheduleKeepsResidualsSmall) {
     const auto s = SolveCold(p, options);
     ExpectOptimalEvidence(p, s);
     EXPECT_LE(s.max_residual, 1e-12) << "interval " << interval;
-    if (interval < s.pivots) EXPECT_GE(s.refactorizations, s.pivots / interval) << "interval " << interval;
+    if (interval < s.pivots) {
+      EXPECT_GE(s.refactorizations, s.pivots / interval) << "interval " << interval;
+    }
   }
 }
 
@@ -505,7 +620,7 @@ TEST(SimplexRegression, LP_015_SubnormalRowKeepsFiniteDuals) {
 }
 
 // Found by the fuzzer (regression_tiny_data_certificate): data of magnitude 1e−42 … 1e−312 is
-// infeasible; the certificate's gap is positive although far below the relative threshold.
+// infeasible; with the scale-free relative gap its certificate is a valid proof.
 TEST(SimplexRegression, LP_015_TinyDataCertificateHasPositiveGap) {
   Eigen::MatrixXd a(4, 1);
   a << 1, 1, 5.43231e-312, 1.04103e-42;
@@ -515,6 +630,7 @@ TEST(SimplexRegression, LP_015_TinyDataCertificateHasPositiveGap) {
   const auto s = SolveCold(p);
   ASSERT_EQ(s.status, LpStatus::kInfeasible) << s.FullReport();
   EXPECT_GT(CheckFarkasCertificate(p, s.farkas).gap, 0.0);
+  EXPECT_TRUE(CheckFarkasCertificate(p, s.farkas).valid(1e-9)) << CheckFarkasCertificate(p, s.farkas).relative_gap;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "polystance/lp/certificates.h"
 #include "polystance/lp/simplex.h"
 
 namespace polystance {
@@ -655,9 +656,9 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
         const Scalar ar = alpha_[r];
         for (Index j = 0; j < total_; ++j) {
           if (status_[j] == VariableStatus::kBasic || IsFixed(j) || j == q) continue;
-          const Scalar ratio = ColumnDot(j, rho_) / ar;
-          if (ratio == Scalar(0)) continue;
-          devex_weight_[j] = std::max(devex_weight_[j], ratio * ratio * wq);
+          const Scalar alpha_rj = ColumnDot(j, rho_) / ar;
+          if (alpha_rj == Scalar(0)) continue;
+          devex_weight_[j] = std::max(devex_weight_[j], alpha_rj * alpha_rj * wq);
         }
         devex_weight_[basic_[r]] = std::max(wq / (ar * ar), Scalar(1));
       }
@@ -732,6 +733,13 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     for (Index i = 0; i < m_; ++i) norm = std::max(norm, Traits::Abs(s.y[i]));
     if (norm > Scalar(0))
       for (Index i = 0; i < m_; ++i) s.farkas[i] = s.y[i] / norm;
+    // A verdict carries its proof (LP-008): a certificate whose gap is within rounding of its terms
+    // proves nothing, the data is then a rounding error away from a feasible problem.
+    const LpFarkasCheck check = CheckFarkasCertificate(problem_, s.farkas);
+    if (!check.valid(Traits::CertificateTolerance())) {
+      status = s.status = LpStatus::kNumericalFailure;
+      s.message = "infeasibility not certified: the Farkas gap is within rounding of its terms (LP-008)";
+    }
   } else if (status == LpStatus::kUnbounded) {
     if (ray_entering < n_) s.ray[ray_entering] = ray_sign;
     for (Index i = 0; i < m_; ++i)
