@@ -100,6 +100,28 @@ LpFarkasCheck CheckFarkasCertificate(const LpProblem<Scalar>& problem,
   return out;
 }
 
+/// The Farkas gap yᵀb − h(Aᵀy) of LP-008 computed in Scalar itself, with no zero tolerance: exact
+/// for an exact Scalar (then gap > 0 is a proof). Returns false when h = +∞ (some (Aᵀy)_j ≠ 0
+/// points to an infinite bound) or the sizes disagree; otherwise stores the gap in *gap.
+template <class Scalar>
+bool FarkasGap(const LpProblem<Scalar>& problem, const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& y, Scalar* gap) {
+  using T = LpScalarTraits<Scalar>;
+  if (y.size() != problem.rows()) return false;
+  Scalar value(0);
+  for (Eigen::Index i = 0; i < y.size(); ++i) value += y[i] * problem.b[i];
+  for (Eigen::Index j = 0; j < problem.cols(); ++j) {
+    Scalar zj(0);
+    for (Eigen::Index i = 0; i < problem.rows(); ++i)
+      if (y[i] != Scalar(0)) zj += problem.A(i, j) * y[i];
+    if (zj == Scalar(0)) continue;
+    const Scalar& bound = zj > Scalar(0) ? problem.upper[j] : problem.lower[j];
+    if (!T::IsFinite(bound)) return false;
+    value -= zj * bound;
+  }
+  *gap = value;
+  return true;
+}
+
 /// Checks d as an unbounded ray: Ad = 0, d in the recession cone of the bounds, cᵀd < 0 (LP-009).
 /// Together with one feasible point it proves that the objective is unbounded below.
 template <class Scalar>

@@ -59,6 +59,7 @@ void Simplex<Scalar>::Load(const LpProblem<Scalar>& problem) {
     Scalar row_max(0);
     for (Index j = 0; j < n_; ++j) row_max = std::max(row_max, Traits::Abs(a_(i, j)));
     row_scale_[i] = Traits::RowScale(row_max);
+    if (row_scale_[i] == Scalar(1)) continue;  // always for an exact type: no row is touched
     a_.row(i) *= row_scale_[i];
     b_[i] *= row_scale_[i];
   }
@@ -447,7 +448,10 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
   const Scalar tau_phase1 = options_.optimality_tolerance;
   int consecutive_degenerate = 0;
   int since_check = 0;
-  bool verified = false;  // the current values come from a fresh factorization
+  // The current values come from a fresh factorization. Exact arithmetic has no drift: its values
+  // are always as good as fresh, so an exact type never refactorizes to confirm a verdict.
+  constexpr bool kAlwaysVerified = Traits::kExact;
+  bool verified = kAlwaysVerified;
   LpStatus status = LpStatus::kNotRun;
   const char* message = "";
   Index ray_entering = -1;
@@ -639,8 +643,9 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
       ray_sign = sigma;
       break;
     }
-    if (!flip) {
-      // Accuracy: the pivot from the updated column must match the pivot row e_rᵀB⁻¹ times A_q.
+    if (!flip && (devex || !Traits::kExact)) {
+      // Accuracy: the pivot from the updated column must match the pivot row e_rᵀB⁻¹ times A_q
+      // (an exact type has nothing to check; it computes the row only for the Devex weights).
       for (Index i = 0; i < m_; ++i) rho_[i] = Scalar(0);
       rho_[r] = Scalar(1);
       Btran(rho_);
@@ -698,12 +703,14 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     if (phase1) ++s.phase1_iterations;
     ++s.iterations;
     ++since_check;
-    verified = false;
+    verified = kAlwaysVerified;
   }
 
   // Overflow or 0·∞ somewhere (e.g. data spanning more than the double range) must not pass as a
   // verdict: every reported number is finite.
-  if (status == LpStatus::kOptimal || status == LpStatus::kInfeasible || status == LpStatus::kUnbounded) {
+  // (Exact rationals are always finite.)
+  if (!Traits::kExact &&
+      (status == LpStatus::kOptimal || status == LpStatus::kInfeasible || status == LpStatus::kUnbounded)) {
     bool finite = true;
     for (Index j = 0; j < total_ && finite; ++j) finite = Traits::IsFinite(x_[j]);
     for (Index i = 0; i < m_ && finite; ++i)
@@ -735,8 +742,15 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
       for (Index i = 0; i < m_; ++i) s.farkas[i] = s.y[i] / norm;
     // A verdict carries its proof (LP-008): a certificate whose gap is within rounding of its terms
     // proves nothing, the data is then a rounding error away from a feasible problem.
-    const LpFarkasCheck check = CheckFarkasCertificate(problem_, s.farkas);
-    if (!check.valid(Traits::CertificateTolerance())) {
+    // An exact type checks the exact gap yᵀb − h(Aᵀy) > 0 instead, with no zero tolerance.
+    bool proven = false;
+    if constexpr (Traits::kExact) {
+      Scalar gap(0);
+      proven = FarkasGap(problem_, s.farkas, &gap) && gap > Scalar(0);
+    } else {
+      proven = CheckFarkasCertificate(problem_, s.farkas).valid(Traits::CertificateTolerance());
+    }
+    if (!proven) {
       status = s.status = LpStatus::kNumericalFailure;
       s.message = "infeasibility not certified: the Farkas gap is within rounding of its terms (LP-008)";
     }

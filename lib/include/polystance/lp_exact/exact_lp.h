@@ -1,0 +1,86 @@
+#pragma once
+/// \file Exact LP over GMP rationals and the fast certified path for floating optima
+/// (spec/lp_exact.md, LPX-001…). The exact solver is the same Simplex<Scalar> algorithm
+/// instantiated over CGAL::Gmpq inside the module; this header is GMP-free: exact values are
+/// returned as rational strings "p/q" (lowest terms, "p" for integers) beside their doubles.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "polystance/lp/lp_problem.h"
+#include "polystance/lp/simplex.h"
+
+namespace polystance {
+
+/// Options of the exact solve (LPX-008).
+struct ExactLpOptions {
+  /// Cap on iterations (pivots + bound flips) of the exact simplex.
+  int max_iterations = 100000;
+  /// Recheck every verdict in rationals from the data alone (ExactLpResult::verified, LPX-004).
+  bool verify = true;
+  /// False, with the reason in *why, when max_iterations < 0.
+  bool Validate(std::string* why) const;
+};
+
+/// Outcome of SolveExact / CertifyFloatingOptimum (LPX-002). Exact values are strings, their
+/// doubles (CGAL::to_double, within one ulp) are in the *_value members.
+struct ExactLpResult {
+  LpStatus status = LpStatus::kNotRun;
+  std::string message = "SolveExact was not called.";
+  std::string objective = "0";          ///< exact cᵀx (optimal, or the last iterate)
+  double objective_value = 0.0;
+  std::vector<std::string> x;           ///< n: exact primal point (optimal: a vertex; unbounded: a feasible point)
+  Eigen::VectorXd x_value;
+  std::vector<std::string> y;           ///< m: exact duals, d = c − Aᵀy has the optimal signs
+  Eigen::VectorXd y_value;
+  std::vector<std::string> farkas;      ///< m, infeasible: y with yᵀb − h(Aᵀy) > 0 exactly (LPX-003)
+  Eigen::VectorXd farkas_value;
+  std::string farkas_gap = "0";         ///< infeasible: the exact gap yᵀb − h(Aᵀy) > 0
+  std::vector<std::string> ray;         ///< n, unbounded: d with Ad = 0 in the bounds' cone, cᵀd < 0
+  Eigen::VectorXd ray_value;
+  std::string ray_slope = "0";          ///< unbounded: the exact cᵀd < 0
+  /// The verdict's evidence was rechecked exactly from the data: optimal — Ax = b, l ≤ x ≤ u,
+  /// complementary reduced-cost signs; infeasible — gap > 0; unbounded — x feasible, ray valid.
+  bool verified = false;
+  /// CertifyFloatingOptimum: the floating basis (or Farkas y) was exactly right as given (LPX-005).
+  bool certified = false;
+  /// CertifyFloatingOptimum: the exact simplex had to pivot (or solve) beyond the given evidence (LPX-006).
+  bool fallback_used = false;
+  LpBasis basis;        ///< final exact basis (empty for a certified floating Farkas y)
+  int iterations = 0;   ///< exact simplex iterations (0 when certified)
+  int pivots = 0;
+  double time_ms = 0.0;
+
+  std::string BriefReport() const;
+};
+
+/// Solves the LP exactly: the double data is converted exactly (every double is a dyadic
+/// rational) and the exact simplex runs cold (LPX-001). Throws std::invalid_argument naming the
+/// member (`A:`, `b:`, `c:`, `lower:`, `upper:`) per LpProblem::CheckContract (LPX-007).
+ExactLpResult SolveExact(const LpProblem<double>& problem, const ExactLpOptions& options = {});
+
+/// As SolveExact, warm-started from `basis` (LPX-006). Throws std::invalid_argument (`basis:`)
+/// for a basis that does not fit the problem.
+ExactLpResult SolveExact(const LpProblem<double>& problem, const LpBasis& basis,
+                         const ExactLpOptions& options = {});
+
+/// The fast certified path (LPX-005): recomputes x_B = B⁻¹(b − N x_N) and y = B⁻ᵀc_B for the
+/// floating basis in rationals; exact primal and dual feasibility ⇒ `certified`, the exact vertex
+/// and objective. Otherwise the exact simplex continues from that basis: `fallback_used` (LPX-006).
+ExactLpResult CertifyFloatingOptimum(const LpProblem<double>& problem, const LpBasis& basis,
+                                     const ExactLpOptions& options = {});
+
+/// Certifies a floating Summary (LPX-005): optimal — its basis as above; infeasible — its Farkas y
+/// converted exactly, certified iff the exact gap yᵀb − h(Aᵀy) > 0; any other status, or a
+/// certificate that fails exactly, falls back to the exact simplex from the summary's basis.
+ExactLpResult CertifyFloatingOptimum(const LpProblem<double>& problem, const Simplex<double>::Summary& summary,
+                                     const ExactLpOptions& options = {});
+
+/// Exact check of a floating Farkas vector (LPX-003): true iff yᵀb − h(Aᵀy) > 0 in rationals, the
+/// gap then in *gap (if given). Throws std::invalid_argument (`y:`) on a size mismatch or a
+/// non-finite entry, and per LpProblem::CheckContract.
+bool CheckFarkasExact(const LpProblem<double>& problem, const Eigen::VectorXd& y, std::string* gap = nullptr);
+
+}  // namespace polystance

@@ -1,0 +1,286 @@
+// SolveExact and the certified path (spec/lp_exact.md): the double data converted exactly, the one
+// simplex algorithm run over CGAL::Gmpq, and every verdict rechecked in rationals from the data.
+
+#include "polystance/lp_exact/exact_lp.h"
+
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+#include "lp_exact/gmpq_lp_traits.h"
+#include "polystance/lp/certificates.h"
+
+namespace polystance {
+namespace internal {
+
+std::string RationalString(const Rational& x) {
+  std::ostringstream out;
+  out << x.numerator();
+  if (mpz_cmp_ui(mpq_denref(x.mpq()), 1) != 0) out << "/" << x.denominator();
+  return out.str();
+}
+
+}  // namespace internal
+
+namespace {
+
+using internal::Rational;
+using internal::RationalString;
+using internal::RationalVector;
+using internal::ToRational;
+using Q = Rational;
+using QTraits = LpScalarTraits<Q>;
+using QSimplex = Simplex<Q>;
+using Clock = std::chrono::steady_clock;
+
+bool Fail(std::string* why, const std::string& reason) {
+  *why = reason;
+  return false;
+}
+
+double MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+LpProblem<Q> ToExact(const LpProblem<double>& p) {
+  LpProblem<Q> q;
+  const Eigen::Index m = p.rows(), n = p.cols();
+  q.A.resize(m, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < m; ++i) q.A(i, j) = ToRational(p.A(i, j));
+  q.b.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) q.b[i] = ToRational(p.b[i]);
+  q.c.resize(n);
+  q.lower.resize(n);
+  q.upper.resize(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    q.c[j] = ToRational(p.c[j]);
+    q.lower[j] = ToRational(p.lower[j]);
+    q.upper[j] = ToRational(p.upper[j]);
+  }
+  return q;
+}
+
+void Export(const RationalVector& v, std::vector<std::string>* text, Eigen::VectorXd* value) {
+  text->resize(static_cast<std::size_t>(v.size()));
+  value->resize(v.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    (*text)[static_cast<std::size_t>(i)] = RationalString(v[i]);
+    (*value)[i] = QTraits::ToDouble(v[i]);
+  }
+}
+
+// Ax = b and l ≤ x ≤ u, exactly.
+bool ExactlyFeasible(const LpProblem<Q>& p, const RationalVector& x, std::string* why) {
+  if (x.size() != p.cols()) return Fail(why, "x has the wrong size");
+  for (Eigen::Index j = 0; j < p.cols(); ++j) {
+    if (QTraits::IsFinite(p.lower[j]) && x[j] < p.lower[j])
+      return Fail(why, "x_" + std::to_string(j) + " below its lower bound");
+    if (QTraits::IsFinite(p.upper[j]) && p.upper[j] < x[j])
+      return Fail(why, "x_" + std::to_string(j) + " above its upper bound");
+  }
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    Q row(0);
+    for (Eigen::Index j = 0; j < p.cols(); ++j)
+      if (x[j] != Q(0)) row += p.A(i, j) * x[j];
+    if (row != p.b[i]) return Fail(why, "row " + std::to_string(i) + " of Ax = b violated");
+  }
+  return true;
+}
+
+// With d = c − Aᵀy: d_j > 0 only at a finite lower bound x_j = l_j, d_j < 0 only at a finite upper
+// bound x_j = u_j. With feasibility this is complementary slackness, so cᵀx = g(y): x is optimal.
+bool ExactlyDualOptimal(const LpProblem<Q>& p, const RationalVector& x, const RationalVector& y, std::string* why) {
+  if (y.size() != p.rows()) return Fail(why, "y has the wrong size");
+  for (Eigen::Index j = 0; j < p.cols(); ++j) {
+    Q d = p.c[j];
+    for (Eigen::Index i = 0; i < p.rows(); ++i)
+      if (y[i] != Q(0)) d -= p.A(i, j) * y[i];
+    if (Q(0) < d && !(QTraits::IsFinite(p.lower[j]) && x[j] == p.lower[j]))
+      return Fail(why, "reduced cost " + std::to_string(j) + " > 0 off its lower bound");
+    if (d < Q(0) && !(QTraits::IsFinite(p.upper[j]) && x[j] == p.upper[j]))
+      return Fail(why, "reduced cost " + std::to_string(j) + " < 0 off its upper bound");
+  }
+  return true;
+}
+
+// Ad = 0, d in the recession cone of the bounds, cᵀd < 0 (slope returned).
+bool ExactRay(const LpProblem<Q>& p, const RationalVector& d, Q* slope, std::string* why) {
+  if (d.size() != p.cols()) return Fail(why, "ray has the wrong size");
+  *slope = Q(0);
+  for (Eigen::Index j = 0; j < p.cols(); ++j) {
+    if (QTraits::IsFinite(p.lower[j]) && d[j] < Q(0)) return Fail(why, "ray leaves a lower bound");
+    if (QTraits::IsFinite(p.upper[j]) && Q(0) < d[j]) return Fail(why, "ray leaves an upper bound");
+    if (d[j] != Q(0)) *slope += p.c[j] * d[j];
+  }
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    Q row(0);
+    for (Eigen::Index j = 0; j < p.cols(); ++j)
+      if (d[j] != Q(0)) row += p.A(i, j) * d[j];
+    if (row != Q(0)) return Fail(why, "row " + std::to_string(i) + " of Ad = 0 violated");
+  }
+  if (!(*slope < Q(0))) return Fail(why, "ray is not a descent direction");
+  return true;
+}
+
+// How a result came about: a plain solve, a floating optimal basis to certify, or a fallback from
+// a floating verdict that was not (or could not be) certified.
+enum class Mode { kSolve, kCertifyBasis, kFallback };
+
+void Fill(const QSimplex::Summary& s, const LpProblem<Q>& qp, bool verify, ExactLpResult* r) {
+  r->status = s.status;
+  r->message = s.message;
+  r->objective = RationalString(s.objective);
+  r->objective_value = QTraits::ToDouble(s.objective);
+  Export(s.x, &r->x, &r->x_value);
+  Export(s.y, &r->y, &r->y_value);
+  r->basis = s.basis;
+  r->iterations = s.iterations;
+  r->pivots = s.pivots;
+  r->farkas.clear();
+  r->farkas_value.resize(0);
+  r->ray.clear();
+  r->ray_value.resize(0);
+  r->verified = false;
+  std::string why;
+  if (s.status == LpStatus::kInfeasible) {
+    Export(s.farkas, &r->farkas, &r->farkas_value);
+    Q gap(0);
+    const bool finite = FarkasGap(qp, s.farkas, &gap);
+    r->farkas_gap = finite ? RationalString(gap) : "inf";
+    r->verified = finite && Q(0) < gap;
+    why = "the exact Farkas gap is not positive";
+  } else if (s.status == LpStatus::kUnbounded) {
+    Export(s.ray, &r->ray, &r->ray_value);
+    Q slope(0);
+    const bool ray_ok = ExactRay(qp, s.ray, &slope, &why);
+    r->ray_slope = RationalString(slope);
+    r->verified = ray_ok && ExactlyFeasible(qp, s.x, &why);
+  } else if (s.status == LpStatus::kOptimal) {
+    r->verified = !verify || (ExactlyFeasible(qp, s.x, &why) && ExactlyDualOptimal(qp, s.x, s.y, &why));
+  } else {
+    return;
+  }
+  if (verify && !r->verified) {
+    // Cannot happen for a correct exact simplex; reported rather than trusted.
+    r->status = LpStatus::kNumericalFailure;
+    r->message = "exact verification failed: " + why;
+  }
+}
+
+ExactLpResult Run(const LpProblem<double>& problem, const LpBasis* basis, const ExactLpOptions& options, Mode mode) {
+  const auto start = Clock::now();
+  problem.CheckContract();
+  ExactLpResult r;
+  std::string why;
+  if (!options.Validate(&why)) {
+    r.status = LpStatus::kInvalidOptions;
+    r.message = why;
+    return r;
+  }
+  const LpProblem<Q> qp = ToExact(problem);
+  QSimplex::Options so;
+  so.max_iterations = options.max_iterations;
+  QSimplex simplex(so);
+  simplex.Load(qp);
+  if (basis != nullptr && !basis->empty()) simplex.SetBasis(*basis);
+  QSimplex::Summary s;
+  simplex.Solve(&s);
+  Fill(s, qp, options.verify, &r);
+  if (mode == Mode::kCertifyBasis) {
+    r.certified = r.status == LpStatus::kOptimal && s.iterations == 0 && s.basis_repairs == 0;
+    r.fallback_used = !r.certified;
+    if (r.certified) {
+      r.message = "certified: the floating basis is exactly optimal";
+    } else if (r.status == LpStatus::kOptimal || r.status == LpStatus::kInfeasible ||
+               r.status == LpStatus::kUnbounded) {
+      r.message = "fallback: the floating basis is not exactly optimal; exact simplex from it took " +
+                  std::to_string(s.iterations) + " iterations, " + r.message;
+    }
+  } else if (mode == Mode::kFallback) {
+    r.fallback_used = true;
+    r.message = "fallback: exact simplex from the floating basis, " + r.message;
+  }
+  r.time_ms = MillisecondsSince(start);
+  return r;
+}
+
+RationalVector ExactFarkasVector(const LpProblem<double>& problem, const Eigen::VectorXd& y) {
+  if (y.size() != problem.rows())
+    throw std::invalid_argument("y: must have A.rows() = " + std::to_string(problem.rows()) + " entries");
+  RationalVector q(y.size());
+  for (Eigen::Index i = 0; i < y.size(); ++i) {
+    if (!std::isfinite(y[i])) throw std::invalid_argument("y: entry " + std::to_string(i) + " is not finite");
+    q[i] = Q(y[i]);
+  }
+  return q;
+}
+
+}  // namespace
+
+bool ExactLpOptions::Validate(std::string* why) const {
+  if (max_iterations < 0) {
+    if (why) *why = "max_iterations: must be >= 0";
+    return false;
+  }
+  if (why) why->clear();
+  return true;
+}
+
+std::string ExactLpResult::BriefReport() const {
+  std::ostringstream out;
+  out << "exact lp: " << ToString(status) << " (" << message << "), objective " << objective << " ≈ "
+      << objective_value << ", " << iterations << " iterations" << (verified ? ", verified" : "")
+      << (certified ? ", certified" : "") << (fallback_used ? ", fallback" : "") << ", " << time_ms << " ms";
+  return out.str();
+}
+
+ExactLpResult SolveExact(const LpProblem<double>& problem, const ExactLpOptions& options) {
+  return Run(problem, nullptr, options, Mode::kSolve);
+}
+
+ExactLpResult SolveExact(const LpProblem<double>& problem, const LpBasis& basis, const ExactLpOptions& options) {
+  return Run(problem, &basis, options, Mode::kSolve);
+}
+
+ExactLpResult CertifyFloatingOptimum(const LpProblem<double>& problem, const LpBasis& basis,
+                                     const ExactLpOptions& options) {
+  if (basis.empty()) throw std::invalid_argument("basis: is empty (no floating solve to certify)");
+  return Run(problem, &basis, options, Mode::kCertifyBasis);
+}
+
+ExactLpResult CertifyFloatingOptimum(const LpProblem<double>& problem, const Simplex<double>::Summary& summary,
+                                     const ExactLpOptions& options) {
+  if (summary.status == LpStatus::kOptimal) return CertifyFloatingOptimum(problem, summary.basis, options);
+  if (summary.status == LpStatus::kInfeasible) {
+    const auto start = Clock::now();
+    problem.CheckContract();
+    const RationalVector y = ExactFarkasVector(problem, summary.farkas);
+    const LpProblem<Q> qp = ToExact(problem);
+    Q gap(0);
+    if (FarkasGap(qp, y, &gap) && Q(0) < gap) {
+      ExactLpResult r;
+      r.status = LpStatus::kInfeasible;
+      r.message = "certified: the floating Farkas y has an exact gap > 0";
+      Export(y, &r.farkas, &r.farkas_value);
+      r.farkas_gap = RationalString(gap);
+      r.verified = r.certified = true;
+      r.x_value.resize(0);
+      r.y_value.resize(0);
+      r.time_ms = MillisecondsSince(start);
+      return r;
+    }
+  }
+  return Run(problem, summary.basis.empty() ? nullptr : &summary.basis, options, Mode::kFallback);
+}
+
+bool CheckFarkasExact(const LpProblem<double>& problem, const Eigen::VectorXd& y, std::string* gap) {
+  problem.CheckContract();
+  const RationalVector q = ExactFarkasVector(problem, y);
+  Q value(0);
+  const bool finite = FarkasGap(ToExact(problem), q, &value);
+  if (gap) *gap = finite ? RationalString(value) : "inf";
+  return finite && Q(0) < value;
+}
+
+}  // namespace polystance
