@@ -1,13 +1,15 @@
 // Robust-polyhedron benchmark (issue 3): the stabiliplus-like set (sample wall_push) at three
 // precisions, the paper's scenarios per stance, and a sweep over random contact sets that counts
 // every outcome. Run: build/release/bench/projection_bench [--benchmark_filter=...]
-//   POLYSTANCE_SWEEP=N sets the number of random contact sets (default 1000; 0 skips the sweep).
+//   POLYSTANCE_SWEEP=N sets the number of random contact sets (default 1000; 0 skips the sweep);
+//   POLYSTANCE_SWEEP_METHOD=projection|prisms the method of the sweep (default prisms).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <random>
+#include <string>
 
 #include "polystance/core/samples.h"
 #include "polystance/core/scenario_io.h"
@@ -18,10 +20,12 @@ namespace {
 
 Scenario Sample(const char* name) { return *LoadScenarioFromString(SampleScenarioText(name)).scenario; }
 
+// range(0): −log10 precision; range(1): 0 = projection, 1 = prisms (the ratio in the same process).
 void WallPush(benchmark::State& state) {
   const Scenario s = Sample("wall_push");
   RobustPolyhedronOptions options;
   options.projection.precision = std::pow(10.0, -static_cast<double>(state.range(0)));
+  options.method = state.range(1) ? PolyhedronMethod::kPrisms : PolyhedronMethod::kProjection;
   RobustPolyhedron r;
   for (auto _ : state) {
     r = ComputeRobustPolyhedron(s, 0, options);
@@ -33,9 +37,10 @@ void WallPush(benchmark::State& state) {
   state.counters["inner_vertices"] = static_cast<double>(r.projection.inner.vertices.size());
   state.counters["gap_m3"] = r.projection.gap_volume;
   state.counters["ok"] = r.status() == ProjectionStatus::kOk;
-  state.SetLabel(ToString(r.status()));
+  state.counters["support_ms"] = r.projection.support_ms;
+  state.SetLabel(std::string(ToString(options.method)) + " " + ToString(r.status()));
 }
-BENCHMARK(WallPush)->DenseRange(2, 4)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(WallPush)->ArgsProduct({{2, 3, 4}, {0, 1}})->Unit(benchmark::kMillisecond)->Repetitions(20)->ReportAggregatesOnly(true);
 
 // Cold start per LP (the baseline of the warm-start ratio, same process).
 void WallPushColdLps(benchmark::State& state) {
@@ -53,14 +58,18 @@ BENCHMARK(WallPushColdLps)->Unit(benchmark::kMillisecond);
 void PaperStances(benchmark::State& state, const char* name) {
   const Scenario s = Sample(name);
   const std::size_t stance = static_cast<std::size_t>(state.range(0));
+  RobustPolyhedronOptions options;
+  options.method = state.range(1) ? PolyhedronMethod::kPrisms : PolyhedronMethod::kProjection;
   RobustPolyhedron r;
-  for (auto _ : state) r = ComputeRobustPolyhedron(s, stance, {});
+  for (auto _ : state) r = ComputeRobustPolyhedron(s, stance, options);
   state.counters["lps"] = r.projection.support_queries;
   state.counters["inner_vertices"] = static_cast<double>(r.projection.inner.vertices.size());
-  state.SetLabel(s.stances[stance].name + " " + ToString(r.status()));
+  state.SetLabel(s.stances[stance].name + " " + ToString(options.method) + " " + ToString(r.status()));
 }
-BENCHMARK_CAPTURE(PaperStances, ridge, "ridge")->DenseRange(0, 8)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(PaperStances, stairs_handrail, "stairs_handrail")->DenseRange(0, 12)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperStances, ridge, "ridge")->ArgsProduct({benchmark::CreateDenseRange(0, 8, 1), {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperStances, stairs_handrail, "stairs_handrail")
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 12, 1), {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 // Random contact sets: 2–5 point or surface contacts, random normals within 60° of vertical,
 // μ in [0.2, 1.2], optional force bounds, G a random symmetric set; counts each outcome.
@@ -68,6 +77,9 @@ void RandomSweep() {
   const char* env = std::getenv("POLYSTANCE_SWEEP");
   const int count = env ? std::atoi(env) : 1000;
   if (count <= 0) return;
+  const char* method_env = std::getenv("POLYSTANCE_SWEEP_METHOD");
+  const PolyhedronMethod method = method_env && std::string(method_env) == "projection" ? PolyhedronMethod::kProjection
+                                                                                        : PolyhedronMethod::kPrisms;
   std::mt19937 rng(20261214);
   std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
   std::map<std::string, int> outcomes;
@@ -99,6 +111,7 @@ void RandomSweep() {
     s.stances = {stance};
     RobustPolyhedronOptions options;
     options.projection.precision = 1e-3;
+    options.method = method;
     const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, options);
     total_ms += r.time_ms;
     ++outcomes[ToString(r.status())];
@@ -107,7 +120,7 @@ void RandomSweep() {
                   r.projection.message.c_str(), r.projection.support_queries, r.projection.failed_queries,
                   ScenarioToJson(s).dump().c_str());
   }
-  std::printf("random contact sets: %d, mean %.2f ms each; outcomes:", count, total_ms / count);
+  std::printf("random contact sets (%s): %d, mean %.2f ms each; outcomes:", ToString(method), count, total_ms / count);
   for (const auto& [status, n] : outcomes) std::printf(" %s %d", status.c_str(), n);
   std::printf("\n");
 }

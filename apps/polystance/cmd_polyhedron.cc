@@ -1,5 +1,5 @@
 // `polystance polyhedron SCENARIO [--stance NAME] [--precision EPS] [--max-iterations N]
-// [--method projection|cwc] [--arithmetic double] [--measure support-gap|uncertainty-volume]
+// [--method projection|prisms|cwc] [--arithmetic double] [--measure support-gap|uncertainty-volume]
 // [--mesh FILE.off|.ply|.obj]` (DESIGN.md §8, spec/cli.md CLI-005): the robust CoM polyhedron of
 // a stance (all stances when --stance is omitted), inner and outer approximations; with cwc both are
 // the polyhedron of the contact-wrench-cone method (spec/cwc.md).
@@ -79,8 +79,8 @@ nlohmann::json CwcJson(const CwcPolyhedron& r, const PolyhedronOptions& o) {
 }
 
 int RunPolyhedron(const PolyhedronOptions& o) {
-  if (o.method != "projection" && o.method != "cwc") {
-    std::cerr << "--method: '" << o.method << "' is not available in this build (available: projection, cwc)\n";
+  if (o.method != "projection" && o.method != "prisms" && o.method != "cwc") {
+    std::cerr << "--method: '" << o.method << "' is not available in this build (available: projection, prisms, cwc)\n";
     return kExitUsage;
   }
   if (o.arithmetic != "double") {
@@ -106,6 +106,7 @@ int RunPolyhedron(const PolyhedronOptions& o) {
     return kExitUsage;
   }
   RobustPolyhedronOptions options;
+  options.method = o.method == "prisms" ? PolyhedronMethod::kPrisms : PolyhedronMethod::kProjection;
   options.projection.precision = o.precision;
   options.projection.max_iterations = o.max_iterations;
   options.projection.measure = o.measure == "uncertainty-volume" ? GapMeasure::kUncertaintyVolume : GapMeasure::kSupportGap;
@@ -152,7 +153,7 @@ const bool kRegistered = RegisterCommand({"polyhedron", "Robust CoM polyhedron o
   app.add_option("--stance", o->stance, "Stance name (default: every stance)");
   app.add_option("--precision", o->precision, "Stop when vol(outer) - vol(inner) <= EPS [m^3]")->capture_default_str();
   app.add_option("--max-iterations", o->max_iterations, "Cap on support LPs after the initial six")->capture_default_str();
-  app.add_option("--method", o->method, "projection (recursive projection) or cwc (contact wrench cone)")->capture_default_str();
+  app.add_option("--method", o->method, "projection (recursive projection), prisms (one prism per vertex of G by 2D projection) or cwc (contact wrench cone)")->capture_default_str();
   app.add_option("--arithmetic", o->arithmetic, "double")->capture_default_str();
   app.add_option("--measure", o->measure, "Next facet by support-gap or uncertainty-volume")
       ->check(CLI::IsMember({"support-gap", "uncertainty-volume"}))->capture_default_str();

@@ -190,7 +190,16 @@ TEST(Cli, CLI_005_PolyhedronJsonMeshAndErrors) {
   const CliRun bounded = Polystance("polyhedron sample:wall_push --stance push --method cwc");
   EXPECT_EQ(bounded.status, 0) << bounded.err;  // a known limitation is an outcome, not an error
   EXPECT_EQ(nlohmann::json::parse(bounded.out)["status"], "unsupported_force_bounds");
-  EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --method nope").status, 2);
+  const CliRun prisms = Polystance("polyhedron sample:wall_push --stance push --method prisms --precision 1e-3");
+  ASSERT_EQ(prisms.status, 0) << prisms.err;
+  const auto prisms_out = nlohmann::json::parse(prisms.out);
+  EXPECT_EQ(prisms_out["status"], "ok");
+  EXPECT_EQ(prisms_out["method"], "prisms");
+  EXPECT_LE(prisms_out["gap"]["volume"].get<double>(), 1e-3);
+  EXPECT_GT(prisms_out["lp_solves"].get<int>(), 18);
+  const CliRun nope = Polystance("polyhedron sample:ridge --stance start --method nope");
+  EXPECT_EQ(nope.status, 2);
+  EXPECT_NE(nope.err.find("available: projection, prisms, cwc"), std::string::npos) << nope.err;
   EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --arithmetic exact").status, 2);
   EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --mesh out.stl").status, 2);
   const CliRun negative = Polystance("polyhedron sample:ridge --stance start --precision -1");

@@ -5,9 +5,14 @@
 #include <stdexcept>
 
 #include "polystance/geometry/hausdorff.h"
+#include "polystance/stability/prism_polyhedron.h"
 #include "polystance/stability/robust_lp.h"
 
 namespace polystance {
+
+const char* ToString(PolyhedronMethod method) {
+  return method == PolyhedronMethod::kPrisms ? "prisms" : "projection";
+}
 
 bool RobustPolyhedronOptions::Validate(std::string* why) const {
   if (!projection.Validate(why)) return false;
@@ -42,6 +47,7 @@ RobustPolyhedron ComputeRobustPolyhedron(const Scenario& scenario, std::size_t s
     result.projection.message = why;
     return result;
   }
+  if (options.method == PolyhedronMethod::kPrisms) return ComputePrismPolyhedron(scenario, stance_index, options).polyhedron;
   RobustLp lp(RobustModel(scenario, scenario.stances[stance_index]), options.lp);
   // The oracle: h(d) = max dᵀc over the robust set; an infeasible LP means P ∩ box = ∅.
   auto oracle = [&](const geometry::Vec3d& direction) {

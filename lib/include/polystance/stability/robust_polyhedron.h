@@ -11,7 +11,15 @@
 
 namespace polystance {
 
+/// Which algorithm computes the polyhedron (RPH-006).
+enum class PolyhedronMethod {
+  kProjection,  ///< the paper's recursive projection in 3D with the full robust LP
+  kPrisms,      ///< intersection of one prism per vertex of G, each by 2D projection (prism_polyhedron.h)
+};
+const char* ToString(PolyhedronMethod method);
+
 struct RobustPolyhedronOptions {
+  PolyhedronMethod method = PolyhedronMethod::kProjection;
   ProjectionOptions projection;       ///< precision ε, iteration cap, measure, tolerances
   Simplex<double>::Options lp;        ///< the support LP's tolerances
   bool warm_start = true;             ///< reuse the previous optimal basis between directions

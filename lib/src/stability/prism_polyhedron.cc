@@ -1,0 +1,327 @@
+#include "polystance/stability/prism_polyhedron.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+#include "polystance/geometry/hausdorff.h"
+#include "polystance/geometry/outer_polytope_3.h"
+#include "polystance/stability/robust_lp.h"
+
+namespace polystance {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// A support point of a shadow in its cyclic counter-clockwise list; the edge to `next` is open
+// until the query along its chord's normal confirms it (the support point lies on the chord).
+struct Node {
+  Vec2 point, direction;
+  double value = 0.0;
+  int next = -1;
+  bool edge_final = false;
+  int version = 0;  // bumped when the edge to `next` is split, to drop stale heap entries
+};
+
+struct Shadow {
+  VertexShadow info;
+  std::unique_ptr<RobustLp> lp;
+  std::vector<Node> nodes;
+  double extent = 0.0;  // ℓ_j: length of the box along the axis
+};
+
+struct OpenEdge {
+  double bound;  // triangle area · ℓ_j
+  int shadow, node, version;
+  bool operator<(const OpenEdge& o) const {  // max-heap on bound; ties in a fixed order
+    if (bound != o.bound) return bound < o.bound;
+    if (shadow != o.shadow) return shadow > o.shadow;
+    return node > o.node;
+  }
+};
+
+// Area of the triangle between the chord a→b and the corner where the supporting lines of a and b
+// meet: the part of outer_j \ inner_j this edge leaves undecided. 0 when a and b coincide.
+double EdgeGapArea(const Node& a, const Node& b, double point_tol) {
+  const Vec2 chord = b.point - a.point;
+  if (chord.norm() <= point_tol) return 0.0;
+  const double det = Cross(a.direction, b.direction);
+  if (!(det > 0.0)) return std::numeric_limits<double>::infinity();  // wedge ≥ π: no corner
+  const Vec2 corner((a.value * b.direction.y() - b.value * a.direction.y()) / det,
+                    (b.value * a.direction.x() - a.value * b.direction.x()) / det);
+  return 0.5 * std::abs(Cross(chord, corner - a.point));
+}
+
+Vec3 Lift(const VertexShadow& s, const Vec2& n) { return n.x() * s.e1 + n.y() * s.e2; }
+
+// The outward unit normal of the chord a→b of a counter-clockwise polygon.
+Vec2 ChordNormal(const Node& a, const Node& b) {
+  const Vec2 chord = b.point - a.point;
+  return Vec2(chord.y(), -chord.x()).normalized();
+}
+
+// Twice the signed area of a shadow's inner polygon (shoelace over the cyclic list).
+double DoubleArea(const Shadow& s) {
+  double area = 0.0;
+  for (const Node& a : s.nodes) area += Cross(a.point, s.nodes[a.next].point);
+  return area;
+}
+
+// box ∩ the prisms over every shadow's inner polygon (its chords), or nothing (nullopt) when some
+// inner polygon has no area. The inner polygons grow by splitting chords, so this is rebuilt; the
+// outer polytope only gains cuts and is kept.
+std::optional<geometry::OuterPolytope3<double>> InnerIntersection(const std::vector<Shadow>& shadows, const ComBox& box,
+                                                                  double point_tol, const geometry::OuterOptions& options) {
+  const double diagonal = (box.max() - box.min()).norm();
+  for (const Shadow& s : shadows)
+    if (!s.info.unconstrained && DoubleArea(s) <= 1e-14 * diagonal * diagonal) return std::nullopt;
+  geometry::OuterPolytope3<double> poly(geometry::FromEigen<double>(box.min()), geometry::FromEigen<double>(box.max()),
+                                        options);
+  for (const Shadow& s : shadows) {
+    if (s.info.unconstrained) continue;
+    for (const Node& a : s.nodes) {
+      if (poly.empty()) return poly;
+      const Node& b = s.nodes[a.next];
+      if ((b.point - a.point).norm() <= point_tol) continue;
+      const Vec2 n = ChordNormal(a, b);
+      poly.Cut(geometry::FromEigen<double>(Lift(s.info, n)), n.dot(a.point));
+    }
+  }
+  return poly;
+}
+
+}  // namespace
+
+PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t stance_index,
+                                       const RobustPolyhedronOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (stance_index >= scenario.stances.size())
+    throw std::out_of_range("stance_index " + std::to_string(stance_index) + " >= " +
+                            std::to_string(scenario.stances.size()));
+  PrismPolyhedron out;
+  RobustPolyhedron& result = out.polyhedron;
+  ProjectionResult<double>& pr = result.projection;
+  const Stance& stance = scenario.stances[stance_index];
+  result.stance = stance.name;
+  std::string why;
+  if (!options.Validate(&why)) {
+    pr.status = ProjectionStatus::kInvalidOptions;
+    pr.message = why;
+    return out;
+  }
+  const ProjectionOptions& po = options.projection;
+  const ComBox& box = scenario.com_box;
+  const double diagonal = (box.max() - box.min()).norm();
+  const double final_gap = po.final_tolerance * diagonal;
+  const double point_tol = 1e-12 * diagonal;
+  geometry::OuterOptions geometry_options;
+  geometry_options.relative_tolerance = po.geometry_tolerance;
+
+  const RobustModel full(scenario, stance);
+  double w_scale = 0.0;
+  for (const Vec3& w : full.required_forces()) w_scale = std::max(w_scale, w.norm());
+
+  std::vector<Shadow> shadows(full.num_vertices());
+  geometry::OuterPolytope3<double> outer(geometry::FromEigen<double>(box.min()), geometry::FromEigen<double>(box.max()),
+                                         geometry_options);
+  // outer ∩ {Lift(n)ᵀc ≤ h}: every supporting line of a shadow bounds P ∩ box.
+  auto cut_outer = [&](const Shadow& s, const Vec2& n, double h) {
+    if (!outer.empty()) outer.Cut(geometry::FromEigen<double>(Lift(s.info, n)), h);
+  };
+  std::priority_queue<OpenEdge> open;
+  double bound = 0.0;  // Σ of the open edges' bounds
+  bool empty = false, failed = false;
+  double support_ms = 0.0;
+
+  // One support query of shadow s along the unit 2D direction n.
+  auto query = [&](Shadow& s, const Vec2& n, Node* node) -> bool {
+    const auto t0 = std::chrono::steady_clock::now();
+    const SupportResult answer = s.lp->Support(Lift(s.info, n));
+    support_ms += internal::Milliseconds(std::chrono::steady_clock::now() - t0);
+    ++pr.support_queries;
+    ++s.info.queries;
+    result.lp_iterations += answer.iterations;
+    result.warm_started_queries += answer.warm_start ? 1 : 0;
+    if (answer.status == LpStatus::kInfeasible) {
+      empty = true;
+      return false;
+    }
+    if (answer.status != LpStatus::kOptimal) {
+      ++pr.failed_queries;
+      failed = true;
+      pr.message = std::string("support LP of vertex ") + std::to_string(&s - shadows.data()) + " returned " +
+                   ToString(answer.status);
+      return false;
+    }
+    node->point = Vec2(s.info.e1.dot(answer.point), s.info.e2.dot(answer.point));
+    node->direction = n;
+    node->value = answer.value;
+    return true;
+  };
+  auto push_edge = [&](int j, int a) {
+    Shadow& s = shadows[j];
+    const Node& na = s.nodes[a];
+    const double area = EdgeGapArea(na, s.nodes[na.next], point_tol);
+    if (area == 0.0) {
+      s.nodes[a].edge_final = true;
+      return;
+    }
+    const double b = std::isfinite(area) ? area * s.extent : std::numeric_limits<double>::max();
+    s.info.area_gap += area;
+    bound += b;
+    open.push({b, j, a, na.version});
+  };
+
+  // Initial queries: three directions 120° apart per vertex of G.
+  for (std::size_t j = 0; j < shadows.size() && !empty && !failed; ++j) {
+    Shadow& s = shadows[j];
+    Stance single = stance;
+    single.acceleration_polytope = AccelerationPolytope(std::vector<Vec3>{full.accelerations()[j]});
+    s.lp = std::make_unique<RobustLp>(RobustModel(scenario, single), options.lp);
+    const Vec3& w = full.required_forces()[j];
+    if (w.norm() <= 1e-12 * std::max(1.0, w_scale)) {
+      // w_j = 0: the equations do not involve c; P_j is ℝ³ or empty.
+      s.info.unconstrained = true;
+      Node probe;
+      query(s, Vec2(1, 0), &probe);
+      continue;
+    }
+    s.info.axis = w.normalized();
+    const Vec3 helper = std::abs(s.info.axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    s.info.e1 = s.info.axis.cross(helper).normalized();
+    s.info.e2 = s.info.axis.cross(s.info.e1);
+    s.extent = (box.max() - box.min()).cwiseProduct(s.info.axis.cwiseAbs()).sum();
+    s.nodes.resize(3);
+    for (int k = 0; k < 3 && !empty && !failed; ++k) {
+      const double theta = M_PI / 2 + 2 * M_PI * k / 3;
+      query(s, Vec2(std::cos(theta), std::sin(theta)), &s.nodes[k]);
+      s.nodes[k].next = (k + 1) % 3;
+    }
+    if (empty || failed) break;
+    for (int k = 0; k < 3; ++k) {
+      cut_outer(s, s.nodes[k].direction, s.nodes[k].value);
+      push_edge(static_cast<int>(j), k);
+    }
+  }
+
+  // 3D volumes of the current inner and outer polytopes.
+  auto volumes = [&](double* inner_volume, double* outer_volume) {
+    const auto inner = InnerIntersection(shadows, box, point_tol, geometry_options);
+    *inner_volume = !inner || inner->empty() ? 0.0 : inner->Volume();
+    *outer_volume = outer.empty() ? 0.0 : outer.Volume();
+  };
+  auto threshold = [&](double outer_volume) { return std::max(po.precision, po.relative_precision * outer_volume); };
+
+  // Refinement: split the open edge with the largest bound. The bound over-estimates the 3D gap,
+  // so the real gap is measured whenever the bound has halved since the last measurement.
+  double inner_volume = 0.0, outer_volume = 0.0;
+  double measured_at = std::numeric_limits<double>::infinity();
+  bool precise = false, exhaustive = false;
+  while (!empty && !failed) {
+    if (bound <= 0.5 * measured_at || open.empty()) {
+      volumes(&inner_volume, &outer_volume);
+      measured_at = bound;
+      if (!exhaustive && (open.empty() || bound <= threshold(outer_volume) ||
+                          outer_volume - inner_volume <= threshold(outer_volume))) {
+        precise = true;
+        // A flat or tiny P can meet the precision with an empty inner polytope: refine to the end.
+        if (inner_volume > 0.0 || open.empty()) break;
+        exhaustive = true;
+      }
+      if (open.empty()) break;
+    }
+    if (pr.iterations >= po.max_iterations) break;
+    const OpenEdge e = open.top();
+    open.pop();
+    Shadow& s = shadows[e.shadow];
+    if (s.nodes[e.node].version != e.version || s.nodes[e.node].edge_final) continue;
+    bound -= e.bound;
+    const int a = e.node, b = s.nodes[a].next;
+    s.info.area_gap -= e.bound / s.extent;
+    const Vec2 n = ChordNormal(s.nodes[a], s.nodes[b]);
+    Node fresh;
+    ++pr.iterations;
+    if (!query(s, n, &fresh)) break;
+    if (fresh.value - n.dot(s.nodes[a].point) <= final_gap) {
+      s.nodes[a].edge_final = true;  // the chord is an edge of the shadow
+      cut_outer(s, n, fresh.value);
+      ++pr.final_facets;
+      continue;
+    }
+    fresh.next = b;
+    cut_outer(s, fresh.direction, fresh.value);
+    s.nodes.push_back(fresh);
+    const int c = static_cast<int>(s.nodes.size()) - 1;
+    s.nodes[a].next = c;
+    ++s.nodes[a].version;
+    push_edge(e.shadow, a);
+    push_edge(e.shadow, c);
+  }
+  out.volume_gap_bound = bound;
+  pr.support_ms = support_ms;
+
+  if (empty) {
+    pr.status = ProjectionStatus::kEmpty;
+    pr.message = "a vertex of G has no robust CoM in the box";
+  } else if (failed) {
+    pr.status = ProjectionStatus::kNumericalFailure;
+  } else {
+    const auto inner = InnerIntersection(shadows, box, point_tol, geometry_options);
+    pr.inner = !inner || inner->empty() ? geometry::Polytope3d{} : inner->ToPolytope();
+    pr.outer = outer.empty() ? geometry::Polytope3d{} : outer.ToPolytope();
+    pr.inner_volume = pr.inner.empty() ? 0.0 : geometry::PolytopeVolume(pr.inner);
+    pr.outer_volume = pr.outer.empty() ? 0.0 : geometry::PolytopeVolume(pr.outer);
+    pr.gap_volume = pr.outer_volume - pr.inner_volume;
+    if (pr.inner.empty()) {
+      // No interior was found: P ∩ box is empty or flat. The full LP decides, and its support
+      // points (robust for every vertex of G) say the dimension.
+      RobustLp lp(full, options.lp);
+      for (int axis = 0; axis < 3 && pr.status != ProjectionStatus::kEmpty; ++axis)
+        for (double sign : {1.0, -1.0}) {
+          const SupportResult answer = lp.Support(sign * Vec3::Unit(axis));
+          ++pr.support_queries;
+          result.lp_iterations += answer.iterations;
+          if (answer.status == LpStatus::kInfeasible) {
+            pr.status = ProjectionStatus::kEmpty;
+            pr.message = "no CoM in the box is robust for every vertex of G";
+            break;
+          }
+          if (answer.status == LpStatus::kOptimal) pr.support_points.push_back(geometry::FromEigen<double>(answer.point));
+        }
+      if (pr.status != ProjectionStatus::kEmpty) {
+        Eigen::Matrix3d complement;
+        pr.affine_dimension = internal::AffineDimension(pr.support_points, 1e-9 * diagonal, &complement);
+        pr.status = pr.support_points.empty() ? ProjectionStatus::kNumericalFailure : ProjectionStatus::kDegenerate;
+        pr.message = pr.support_points.empty() ? "the full support LP failed" : "P ∩ box has no interior";
+      }
+    } else if (precise || open.empty()) {
+      pr.status = ProjectionStatus::kOk;
+      pr.message = open.empty() ? "every shadow edge is final" : "precision reached";
+    } else {
+      pr.status = ProjectionStatus::kIterationLimit;
+      pr.message = "max_iterations reached";
+    }
+  }
+  for (Shadow& s : shadows) {
+    for (int k = 0, node = 0; k < static_cast<int>(s.nodes.size()); ++k, node = s.nodes[node].next) {
+      s.info.points.push_back(s.nodes[node].point);
+      s.info.directions.push_back(s.nodes[node].direction);
+      s.info.values.push_back(s.nodes[node].value);
+    }
+    out.shadows.push_back(std::move(s.info));
+  }
+  if (!pr.inner.empty() && !pr.outer.empty())
+    result.hausdorff = geometry::Hausdorff(pr.inner, pr.outer).distance;
+  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  pr.total_ms = result.time_ms;
+  return out;
+}
+
+}  // namespace polystance
