@@ -136,7 +136,6 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     if (!outer.empty()) outer.Cut(geometry::FromEigen<double>(Lift(s.info, n)), h);
   };
   std::priority_queue<OpenEdge> open;
-  double bound = 0.0;  // Σ of the open edges' bounds
   bool empty = false, failed = false;
   double support_ms = 0.0;
 
@@ -175,7 +174,6 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     }
     const double b = std::isfinite(area) ? area * s.extent : std::numeric_limits<double>::max();
     s.info.area_gap += area;
-    bound += b;
     open.push({b, j, a, na.version});
   };
 
@@ -211,24 +209,52 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     }
   }
 
-  // 3D volumes of the current inner and outer polytopes.
+  // 3D volumes of the current inner and outer polytopes; the inner one is kept until a split.
+  std::optional<geometry::OuterPolytope3<double>> inner;
+  bool inner_current = false;
   auto volumes = [&](double* inner_volume, double* outer_volume) {
-    const auto inner = InnerIntersection(shadows, box, point_tol, geometry_options);
+    if (!inner_current) inner = InnerIntersection(shadows, box, point_tol, geometry_options);
+    inner_current = true;
     *inner_volume = !inner || inner->empty() ? 0.0 : inner->Volume();
     *outer_volume = outer.empty() ? 0.0 : outer.Volume();
   };
   auto threshold = [&](double outer_volume) { return std::max(po.precision, po.relative_precision * outer_volume); };
+  // Σ_j area gap_j · ℓ_j with ℓ_j the current outer polytope's extent along w_j (≤ the box's):
+  // outer \ inner lies in ∪_j ((outer_j \ inner_j) ⊕ ℝw_j) ∩ outer.
+  auto tight_bound = [&]() {
+    double total = 0.0;
+    for (const Shadow& s : shadows) {
+      if (s.info.unconstrained || s.info.area_gap <= 0.0) continue;
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const auto& v : outer.vertices()) {
+        const double t = s.info.axis.dot(geometry::ToEigen(v));
+        lo = std::min(lo, t);
+        hi = std::max(hi, t);
+      }
+      if (hi > lo) total += s.info.area_gap * (hi - lo);
+    }
+    return total;
+  };
 
-  // Refinement: split the open edge with the largest bound. The bound over-estimates the 3D gap,
-  // so the real gap is measured whenever the bound has halved since the last measurement.
+  // Refinement: split the open edge with the largest area·ℓ_j. The gap bound over-estimates the 3D
+  // gap, so the real gap is also measured whenever the bound has halved since the last measurement.
   double inner_volume = 0.0, outer_volume = 0.0;
   double measured_at = std::numeric_limits<double>::infinity();
   bool precise = false, exhaustive = false;
+  double gap_bound = std::numeric_limits<double>::infinity();
   while (!empty && !failed) {
-    if (bound <= 0.5 * measured_at || open.empty()) {
+    gap_bound = tight_bound();
+    if (!exhaustive && po.relative_precision == 0.0 && gap_bound <= po.precision && !open.empty()) {
       volumes(&inner_volume, &outer_volume);
-      measured_at = bound;
-      if (!exhaustive && (open.empty() || bound <= threshold(outer_volume) ||
+      precise = true;
+      if (inner_volume > 0.0) break;
+      exhaustive = true;
+    }
+    // Rebuilding the inner polytope costs as much as many queries: measure only near the goal.
+    if ((gap_bound <= 16.0 * threshold(outer_volume) && gap_bound <= 0.5 * measured_at) || open.empty()) {
+      volumes(&inner_volume, &outer_volume);
+      measured_at = gap_bound;
+      if (!exhaustive && (open.empty() || gap_bound <= threshold(outer_volume) ||
                           outer_volume - inner_volume <= threshold(outer_volume))) {
         precise = true;
         // A flat or tiny P can meet the precision with an empty inner polytope: refine to the end.
@@ -242,7 +268,6 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     open.pop();
     Shadow& s = shadows[e.shadow];
     if (s.nodes[e.node].version != e.version || s.nodes[e.node].edge_final) continue;
-    bound -= e.bound;
     const int a = e.node, b = s.nodes[a].next;
     s.info.area_gap -= e.bound / s.extent;
     const Vec2 n = ChordNormal(s.nodes[a], s.nodes[b]);
@@ -256,6 +281,7 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
       continue;
     }
     fresh.next = b;
+    inner_current = false;
     cut_outer(s, fresh.direction, fresh.value);
     s.nodes.push_back(fresh);
     const int c = static_cast<int>(s.nodes.size()) - 1;
@@ -264,7 +290,7 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     push_edge(e.shadow, a);
     push_edge(e.shadow, c);
   }
-  out.volume_gap_bound = bound;
+  out.volume_gap_bound = std::min(gap_bound, tight_bound());
   pr.support_ms = support_ms;
 
   if (empty) {
@@ -273,7 +299,7 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
   } else if (failed) {
     pr.status = ProjectionStatus::kNumericalFailure;
   } else {
-    const auto inner = InnerIntersection(shadows, box, point_tol, geometry_options);
+    if (!inner_current) inner = InnerIntersection(shadows, box, point_tol, geometry_options);
     pr.inner = !inner || inner->empty() ? geometry::Polytope3d{} : inner->ToPolytope();
     pr.outer = outer.empty() ? geometry::Polytope3d{} : outer.ToPolytope();
     pr.inner_volume = pr.inner.empty() ? 0.0 : geometry::PolytopeVolume(pr.inner);
