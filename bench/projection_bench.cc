@@ -2,7 +2,9 @@
 // precisions, the paper's scenarios per stance, and a sweep over random contact sets that counts
 // every outcome. Run: build/release/bench/projection_bench [--benchmark_filter=...]
 //   POLYSTANCE_SWEEP=N sets the number of random contact sets (default 1000; 0 skips the sweep);
-//   POLYSTANCE_SWEEP_METHOD=projection|prisms the method of the sweep (default prisms).
+//   POLYSTANCE_SWEEP_METHOD=projection|prisms the method of the sweep (default prisms);
+//   POLYSTANCE_SWEEP_CROSSCHECK=K also runs the other method on every K-th set (default 25) and
+//   reports sets where the statuses differ or an inner polyhedron leaves the other's outer one.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -84,6 +86,9 @@ void RandomSweep() {
   std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
   std::map<std::string, int> outcomes;
   double total_ms = 0;
+  const char* cross_env = std::getenv("POLYSTANCE_SWEEP_CROSSCHECK");
+  const int cross_every = std::max(1, cross_env ? std::atoi(cross_env) : 25);
+  int cross_checked = 0, cross_disagreements = 0;
   for (int n = 0; n < count; ++n) {
     Scenario s;
     s.name = "random";
@@ -115,6 +120,30 @@ void RandomSweep() {
     const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, options);
     total_ms += r.time_ms;
     ++outcomes[ToString(r.status())];
+    if (n % cross_every == 0) {
+      // The other method on the same set: same status, and each inner inside the other's outer.
+      RobustPolyhedronOptions other = options;
+      other.method = method == PolyhedronMethod::kPrisms ? PolyhedronMethod::kProjection : PolyhedronMethod::kPrisms;
+      const RobustPolyhedron q = ComputeRobustPolyhedron(s, 0, other);
+      ++cross_checked;
+      const double tol = 1e-7 * (s.com_box.max() - s.com_box.min()).norm();
+      auto outside = [&](const geometry::Polytope3d& inner, const geometry::Polytope3d& outer) {
+        double worst = 0.0;
+        for (const auto& v : inner.vertices)
+          for (const auto& h : outer.halfspaces) worst = std::max(worst, geometry::Dot(h.normal, v) - h.offset);
+        return worst;
+      };
+      const bool both_ok = r.status() == ProjectionStatus::kOk && q.status() == ProjectionStatus::kOk;
+      const double worst = both_ok ? std::max(outside(r.projection.inner, q.projection.outer),
+                                              outside(q.projection.inner, r.projection.outer))
+                                   : 0.0;
+      if (r.status() != q.status() || worst > tol) {
+        ++cross_disagreements;
+        std::printf("random set %d: %s %s vs %s %s, inner outside the other's outer by %.3g\n%s\n", n,
+                    ToString(options.method), ToString(r.status()), ToString(other.method), ToString(q.status()), worst,
+                    ScenarioToJson(s).dump().c_str());
+      }
+    }
     if (r.status() == ProjectionStatus::kNumericalFailure || r.status() == ProjectionStatus::kIterationLimit)
       std::printf("random set %d: %s: %s (%d queries, %d failed)\n%s\n", n, ToString(r.status()),
                   r.projection.message.c_str(), r.projection.support_queries, r.projection.failed_queries,
@@ -122,7 +151,8 @@ void RandomSweep() {
   }
   std::printf("random contact sets (%s): %d, mean %.2f ms each; outcomes:", ToString(method), count, total_ms / count);
   for (const auto& [status, n] : outcomes) std::printf(" %s %d", status.c_str(), n);
-  std::printf("\n");
+  std::printf("\ncross-checked against the other method: %d sets, %d disagreements\n", cross_checked,
+              cross_disagreements);
 }
 
 }  // namespace
