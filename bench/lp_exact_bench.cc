@@ -75,7 +75,7 @@ const std::vector<LpSet>& Sets() {
 enum class Path { kFloat, kCertified, kExact };
 
 struct Tally {
-  int lps = 0, certified = 0, fallback = 0, disagreements = 0;
+  int lps = 0, certified = 0, fallback = 0, fallback_iterations = 0, disagreements = 0;
 };
 
 // One pass of `path` over the set.
@@ -89,6 +89,7 @@ void RunPath(const LpSet& set, Path path, Tally* tally) {
       const ExactLpResult r = CertifyFloatingOptimum(p, set.floating[k]);
       tally->certified += r.certified;
       tally->fallback += r.fallback_used;
+      if (r.fallback_used) tally->fallback_iterations += r.iterations;
       tally->disagreements += r.status != set.floating[k].status;
     } else {
       const ExactLpResult r = SolveExact(p);
@@ -112,6 +113,8 @@ void PathBench(benchmark::State& state, std::size_t which, Path path) {
   if (path == Path::kCertified) {
     state.counters["fallback_rate"] = static_cast<double>(tally.fallback) / tally.lps;
     state.counters["certified_rate"] = static_cast<double>(tally.certified) / tally.lps;
+    if (tally.fallback > 0)
+      state.counters["iterations_per_fallback"] = static_cast<double>(tally.fallback_iterations) / tally.fallback;
   }
   state.counters["disagreements"] = tally.disagreements;
 }
@@ -137,6 +140,8 @@ void Ratios(benchmark::State& state, std::size_t which) {
   state.counters["certify_over_float"] = ms[1] / ms[0];
   state.counters["exact_over_float"] = ms[2] / ms[0];
   state.counters["fallback_rate"] = tallies[1].fallback / lps;
+  if (tallies[1].fallback > 0)
+    state.counters["iterations_per_fallback"] = static_cast<double>(tallies[1].fallback_iterations) / tallies[1].fallback;
   state.counters["disagreements"] = tallies[1].disagreements + tallies[2].disagreements;
 }
 

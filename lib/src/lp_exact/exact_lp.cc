@@ -82,7 +82,7 @@ bool ExactlyFeasible(const LpProblem<Q>& p, const RationalVector& x, std::string
   for (Eigen::Index i = 0; i < p.rows(); ++i) {
     Q row(0);
     for (Eigen::Index j = 0; j < p.cols(); ++j)
-      if (x[j] != Q(0)) row += p.A(i, j) * x[j];
+      if (!CGAL::is_zero(x[j]) && !CGAL::is_zero(p.A(i, j))) row += p.A(i, j) * x[j];
     if (row != p.b[i]) return Fail(why, "row " + std::to_string(i) + " of Ax = b violated");
   }
   return true;
@@ -95,7 +95,7 @@ bool ExactlyDualOptimal(const LpProblem<Q>& p, const RationalVector& x, const Ra
   for (Eigen::Index j = 0; j < p.cols(); ++j) {
     Q d = p.c[j];
     for (Eigen::Index i = 0; i < p.rows(); ++i)
-      if (y[i] != Q(0)) d -= p.A(i, j) * y[i];
+      if (!CGAL::is_zero(y[i]) && !CGAL::is_zero(p.A(i, j))) d -= p.A(i, j) * y[i];
     if (Q(0) < d && !(QTraits::IsFinite(p.lower[j]) && x[j] == p.lower[j]))
       return Fail(why, "reduced cost " + std::to_string(j) + " > 0 off its lower bound");
     if (d < Q(0) && !(QTraits::IsFinite(p.upper[j]) && x[j] == p.upper[j]))
@@ -116,7 +116,7 @@ bool ExactRay(const LpProblem<Q>& p, const RationalVector& d, Q* slope, std::str
   for (Eigen::Index i = 0; i < p.rows(); ++i) {
     Q row(0);
     for (Eigen::Index j = 0; j < p.cols(); ++j)
-      if (d[j] != Q(0)) row += p.A(i, j) * d[j];
+      if (!CGAL::is_zero(d[j]) && !CGAL::is_zero(p.A(i, j))) row += p.A(i, j) * d[j];
     if (row != Q(0)) return Fail(why, "row " + std::to_string(i) + " of Ad = 0 violated");
   }
   if (!(*slope < Q(0))) return Fail(why, "ray is not a descent direction");

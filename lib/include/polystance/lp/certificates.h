@@ -112,7 +112,7 @@ bool FarkasGap(const LpProblem<Scalar>& problem, const Eigen::Matrix<Scalar, Eig
   for (Eigen::Index j = 0; j < problem.cols(); ++j) {
     Scalar zj(0);
     for (Eigen::Index i = 0; i < problem.rows(); ++i)
-      if (y[i] != Scalar(0)) zj += problem.A(i, j) * y[i];
+      if (y[i] != Scalar(0) && problem.A(i, j) != Scalar(0)) zj += problem.A(i, j) * y[i];
     if (zj == Scalar(0)) continue;
     const Scalar& bound = zj > Scalar(0) ? problem.upper[j] : problem.lower[j];
     if (!T::IsFinite(bound)) return false;

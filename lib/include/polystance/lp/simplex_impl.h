@@ -730,7 +730,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
   s.y.resize(m_);
   for (Index i = 0; i < m_; ++i) s.y[i] = row_scale_[i] * y_[i];  // duals of the unscaled rows
   s.reduced_costs.resize(n_);
-  for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = problem_.c[j] - a_.col(j).dot(y_);
+  for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = problem_.c[j] - ColumnDot(j, y_);
   s.farkas.resize(m_);
   s.farkas.setZero();
   s.ray.resize(n_);
