@@ -93,7 +93,9 @@ class OuterPolytope3 {
   std::vector<Point> vertices_;
   std::vector<std::vector<std::uint64_t>> incidence_;
   std::vector<Halfspace3<T>> halfspaces_;
+  std::vector<int> index_of_id_;  // id → index in halfspaces_ or −1: FindHalfspace in O(1)
   std::uint64_t next_id_ = 0;
+  void IndexHalfspaces();
   // Workspace reused across cuts.
   std::vector<T> slack_;
   std::vector<Point> new_vertices_;
@@ -136,6 +138,7 @@ OuterPolytope3<T>::OuterPolytope3(const Point& box_min, const Point& box_max,
     h.tag = face;
     halfspaces_.push_back(h);
   }
+  IndexHalfspaces();
   for (int k = 0; k < 8; ++k) {
     Point v;
     std::vector<std::uint64_t> inc;
@@ -211,6 +214,7 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
       vertices_.clear();
       incidence_.clear();
       halfspaces_.clear();
+      IndexHalfspaces();
       return result;
     }
     count_.assign(halfspaces_.size(), 0);
@@ -281,6 +285,8 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   h.origin = HalfspaceOrigin::kCut;
   h.tag = tag;
   halfspaces_.push_back(h);
+  index_of_id_.resize(next_id_, -1);
+  index_of_id_[id] = static_cast<int>(halfspaces_.size()) - 1;
   vertices_.swap(new_vertices_);
   incidence_.resize(used);
   for (std::size_t v = 0; v < used; ++v) incidence_[v].swap(new_incidence_[v]);
@@ -302,6 +308,7 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
       }
     }
     halfspaces_.resize(w);
+    IndexHalfspaces();
     for (auto& inc : incidence_) {
       inc.erase(std::remove_if(inc.begin(), inc.end(),
                                [&](std::uint64_t f) {
@@ -317,10 +324,13 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
 
 template <class T>
 int OuterPolytope3<T>::FindHalfspace(std::uint64_t id) const {
-  auto it = std::lower_bound(halfspaces_.begin(), halfspaces_.end(), id,
-                             [](const Halfspace3<T>& h, std::uint64_t v) { return h.id < v; });
-  if (it == halfspaces_.end() || it->id != id) return -1;
-  return static_cast<int>(it - halfspaces_.begin());
+  return id < index_of_id_.size() ? index_of_id_[id] : -1;
+}
+
+template <class T>
+void OuterPolytope3<T>::IndexHalfspaces() {
+  index_of_id_.assign(next_id_, -1);
+  for (std::size_t k = 0; k < halfspaces_.size(); ++k) index_of_id_[halfspaces_[k].id] = static_cast<int>(k);
 }
 
 template <class T>
