@@ -133,6 +133,7 @@ class Simplex {
   void ComputeBasicValues();
   Scalar BasicResidual();
   Scalar PhaseCosts(bool* phase1);
+  Index EstimatedEntering(bool phase1, const Scalar& tau, Scalar* dq);
   void ExportBasis(LpBasis* basis) const;
 
   Options options_;
@@ -161,6 +162,8 @@ class Simplex {
 
   Vector y_, d_, alpha_, rho_, rhs_, work_, basic_cost_, col_scale_;
   Vector devex_weight_;  // total_: Devex reference weights w_j ≥ 1
+  // Exact types only: double images of value_, cost_ and y_ for the estimated pricing pass.
+  std::vector<double> approx_value_, approx_cost_, approx_y_;
   Scalar b_norm_ = Scalar(0), c_norm_ = Scalar(0);
   int refactorizations_ = 0, repairs_ = 0;
   double max_residual_ = 0.0;

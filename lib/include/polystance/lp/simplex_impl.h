@@ -92,6 +92,13 @@ void Simplex<Scalar>::Load(const LpProblem<Scalar>& problem) {
   work_.resize(m_);
   basic_cost_.resize(m_);
   col_scale_.resize(m_);
+  if constexpr (Traits::kExact) {
+    approx_value_.resize(value_.size());
+    for (std::size_t p = 0; p < value_.size(); ++p) approx_value_[p] = Traits::ToDouble(value_[p]);
+    approx_cost_.resize(total_);
+    for (Index j = 0; j < total_; ++j) approx_cost_[j] = Traits::ToDouble(cost_[j]);
+    approx_y_.assign(m_, 0.0);
+  }
   b_norm_ = c_norm_ = Scalar(0);
   for (Index i = 0; i < m_; ++i) b_norm_ = std::max(b_norm_, Traits::Abs(b_[i]));
   for (Index j = 0; j < n_; ++j) c_norm_ = std::max(c_norm_, Traits::Abs(problem.c[j]));
@@ -111,6 +118,7 @@ void Simplex<Scalar>::SetObjective(const Vector& c) {
   for (Index j = 0; j < n_; ++j) {
     cost_[j] = c[j];
     c_norm_ = std::max(c_norm_, Traits::Abs(c[j]));
+    if constexpr (Traits::kExact) approx_cost_[j] = Traits::ToDouble(c[j]);
   }
 }
 
@@ -402,6 +410,47 @@ Scalar Simplex<Scalar>::PhaseCosts(bool* phase1) {
   return infeasibility;
 }
 
+// Exact types: Dantzig pricing on double images of A, c and y (cheap; y may be a huge rational),
+// estimates within 1e−11 of their terms' magnitude ignored; the candidate is then decided by its
+// exact d_q. Returns −1 (and the caller prices exactly) when no estimate qualifies or the
+// candidate is not exactly eligible, so every verdict is still priced exactly.
+template <class Scalar>
+typename Simplex<Scalar>::Index Simplex<Scalar>::EstimatedEntering(bool phase1, const Scalar& tau, Scalar* dq) {
+  for (Index i = 0; i < m_; ++i) approx_y_[i] = Traits::ToDouble(y_[i]);
+  Index q = -1;
+  double best = 0.0;
+  for (Index j = 0; j < total_; ++j) {
+    const VariableStatus st = status_[j];
+    if (st == VariableStatus::kBasic || IsFixed(j)) continue;
+    double dj = phase1 ? 0.0 : approx_cost_[j];
+    double magnitude = std::abs(dj);
+    if (j >= n_) {
+      dj -= approx_y_[j - n_];
+      magnitude += std::abs(approx_y_[j - n_]);
+    } else {
+      for (Index p = col_start_[j]; p < col_start_[j + 1]; ++p) {
+        const double t = approx_value_[p] * approx_y_[row_index_[p]];
+        dj -= t;
+        magnitude += std::abs(t);
+      }
+    }
+    if (!(std::abs(dj) > 1e-11 * magnitude) || std::abs(dj) <= best) continue;
+    if ((st == VariableStatus::kAtLower && dj < 0.0) || (st == VariableStatus::kAtUpper && dj > 0.0) ||
+        st == VariableStatus::kFree) {
+      best = std::abs(dj);
+      q = j;
+    }
+  }
+  if (q < 0) return -1;
+  const Scalar d = (phase1 ? Scalar(0) : cost_[q]) - ColumnDot(q, y_);
+  const VariableStatus st = status_[q];
+  const bool eligible = (st == VariableStatus::kAtLower && d < -tau) || (st == VariableStatus::kAtUpper && d > tau) ||
+                        (st == VariableStatus::kFree && Traits::Abs(d) > tau);
+  if (!eligible) return -1;
+  *dq = d;
+  return q;
+}
+
 template <class Scalar>
 void Simplex<Scalar>::ExportBasis(LpBasis* basis) const {
   basis->structural.assign(status_.begin(), status_.begin() + n_);
@@ -496,7 +545,16 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     const Scalar tau = phase1 ? tau_phase1 : tau_phase2;
     Index q = -1;
     Scalar dq(0), best(0);
-    for (Index j = 0; j < total_; ++j) {
+    // An exact type first prices on double estimates (EstimatedEntering); the exact pass below
+    // runs when that finds no candidate, and always under Bland's rule or Devex.
+    bool estimated = false;
+    if constexpr (Traits::kExact) {
+      if (!bland && !devex) {
+        q = EstimatedEntering(phase1, tau, &dq);
+        estimated = q >= 0;
+      }
+    }
+    for (Index j = 0; !estimated && j < total_; ++j) {
       const VariableStatus st = status_[j];
       if (st == VariableStatus::kBasic || IsFixed(j)) continue;
       const Scalar dj = (phase1 ? Scalar(0) : cost_[j]) - ColumnDot(j, y_);
