@@ -197,10 +197,10 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     s.info.e2 = s.info.axis.cross(s.info.e1);
     s.extent = (box.max() - box.min()).cwiseProduct(s.info.axis.cwiseAbs()).sum();
     s.nodes.resize(3);
+    for (int k = 0; k < 3; ++k) s.nodes[k].next = (k + 1) % 3;
     for (int k = 0; k < 3 && !empty && !failed; ++k) {
       const double theta = M_PI / 2 + 2 * M_PI * k / 3;
       query(s, Vec2(std::cos(theta), std::sin(theta)), &s.nodes[k]);
-      s.nodes[k].next = (k + 1) % 3;
     }
     if (empty || failed) break;
     for (int k = 0; k < 3; ++k) {
@@ -336,7 +336,7 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     }
   }
   for (Shadow& s : shadows) {
-    for (int k = 0, node = 0; k < static_cast<int>(s.nodes.size()); ++k, node = s.nodes[node].next) {
+    for (int k = 0, node = 0; k < static_cast<int>(s.nodes.size()) && node >= 0; ++k, node = s.nodes[node].next) {
       s.info.points.push_back(s.nodes[node].point);
       s.info.directions.push_back(s.nodes[node].direction);
       s.info.values.push_back(s.nodes[node].value);
