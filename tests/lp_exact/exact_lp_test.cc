@@ -114,6 +114,23 @@ TEST(ExactLp, LPX_001_FreeVariablesAndInfiniteBounds) {
   EXPECT_TRUE(r.verified);
 }
 
+TEST(ExactLp, LPX_001_ExtremeDoublesStayFiniteAndExact) {
+  // The largest and a subnormal double are finite data, far below the ±2^4096 sentinels of ±∞.
+  const double big = std::numeric_limits<double>::max(), tiny = std::numeric_limits<double>::denorm_min();
+  Eigen::MatrixXd a(1, 2);
+  a << tiny, 1;
+  // min −x1  s.t.  tiny·x1 + x2 = 1,  0 ≤ x1 ≤ big,  x2 ≥ −big: x1 = big, x2 = 1 − tiny·big.
+  const Lp p = MakeLp(a, Eigen::VectorXd::Ones(1), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, -big),
+                      Eigen::Vector2d(big, kInf));
+  const ExactLpResult r = SolveExact(p);
+  ASSERT_EQ(r.status, LpStatus::kOptimal) << r.BriefReport();
+  EXPECT_TRUE(r.verified);
+  EXPECT_EQ(r.objective_value, -big);
+  EXPECT_EQ(r.x_value[0], big);
+  EXPECT_NEAR(r.x_value[1], 1.0 - tiny * big, 1e-12);  // 1 − 2^−1074·(2 − 2^−52)·2^1023 ≈ 1 − 2^−50
+  EXPECT_NE(r.x[1], "1");
+}
+
 TEST(ExactLp, LPX_002_StatusesAndNotRun) {
   const ExactLpResult fresh;
   EXPECT_EQ(fresh.status, LpStatus::kNotRun);
