@@ -76,6 +76,7 @@ enum class Path { kFloat, kCertified, kExact };
 
 struct Tally {
   int lps = 0, certified = 0, fallback = 0, fallback_iterations = 0, disagreements = 0;
+  double certified_ms = 0.0, fallback_ms = 0.0;  // certified path: time split by outcome
 };
 
 // One pass of `path` over the set.
@@ -86,7 +87,10 @@ void RunPath(const LpSet& set, Path path, Tally* tally) {
     if (path == Path::kFloat) {
       benchmark::DoNotOptimize(SolveFloat(p).objective);
     } else if (path == Path::kCertified) {
+      const auto start = std::chrono::steady_clock::now();
       const ExactLpResult r = CertifyFloatingOptimum(p, set.floating[k]);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      (r.certified ? tally->certified_ms : tally->fallback_ms) += ms;
       tally->certified += r.certified;
       tally->fallback += r.fallback_used;
       if (r.fallback_used) tally->fallback_iterations += r.iterations;
@@ -140,8 +144,11 @@ void Ratios(benchmark::State& state, std::size_t which) {
   state.counters["certify_over_float"] = ms[1] / ms[0];
   state.counters["exact_over_float"] = ms[2] / ms[0];
   state.counters["fallback_rate"] = tallies[1].fallback / lps;
-  if (tallies[1].fallback > 0)
+  if (tallies[1].fallback > 0) {
     state.counters["iterations_per_fallback"] = static_cast<double>(tallies[1].fallback_iterations) / tallies[1].fallback;
+    state.counters["fallback_ms"] = tallies[1].fallback_ms / tallies[1].fallback;
+  }
+  if (tallies[1].certified > 0) state.counters["certified_ms"] = tallies[1].certified_ms / tallies[1].certified;
   state.counters["disagreements"] = tallies[1].disagreements + tallies[2].disagreements;
 }
 
