@@ -820,6 +820,13 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     for (Index j = 0; j < n_; ++j) norm = std::max(norm, Traits::Abs(s.ray[j]));
     if (norm > Scalar(0))
       for (Index j = 0; j < n_; ++j) s.ray[j] /= norm;
+    // The same for the ray (LP-009): a slope cᵀd within rounding of its terms proves no descent.
+    if constexpr (!Traits::kExact) {
+      if (!CheckUnboundedRay(problem_, s.ray).valid(Traits::CertificateTolerance())) {
+        status = s.status = LpStatus::kNumericalFailure;
+        s.message = "unboundedness not certified: the ray's slope or residual is within rounding (LP-009)";
+      }
+    }
   }
   ExportBasis(&s.basis);
   s.refactorizations = refactorizations_;
