@@ -42,6 +42,17 @@ void Require(bool condition) {
   if (!condition) __builtin_trap();
 }
 
+// Optimality evidence at the fuzzer's tolerance. On raw data the duality gap is only held to 1e−3:
+// a tolerance-optimal vertex may miss the optimum by τ·‖c‖·Σ_j (u_j − l_j) (reduced costs within
+// τ times bound ranges of up to 1e6; corpus regression_gap_tolerance_times_range), so the gap there
+// only catches gross errors; residual, bounds and dual signs stay at 1e−6.
+bool OptimalEvidence(const LpProblem<double>& p, const Eigen::VectorXd& x, const Eigen::VectorXd& y, bool raw) {
+  const auto check = polystance::CheckOptimality(p, x, y);
+  const double tol = raw ? 1e-6 : 1e-8;
+  return check.primal_residual <= tol && check.bound_violation <= tol && check.dual_infeasibility <= tol &&
+         check.duality_gap <= (raw ? 1e-3 : tol);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -117,7 +128,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const double tol = raw ? 1e-6 : 1e-8;
   switch (status) {
     case LpStatus::kOptimal:
-      Require(polystance::CheckOptimality(p, s.x, s.y).ok(tol));
+      Require(OptimalEvidence(p, s.x, s.y, raw));
       break;
     case LpStatus::kInfeasible:
       Require(polystance::CheckFarkasCertificate(p, s.farkas).valid(1e-9));
@@ -160,7 +171,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       // (corpus regression_warm_cold_ill_conditioned), so two tolerance-optimal answers may differ.
       // Each must still carry its own evidence.
       for (const auto* r : {&warm, &cold}) {
-        if (r->status == LpStatus::kOptimal) Require(polystance::CheckOptimality(q, r->x, r->y).ok(tol));
+        if (r->status == LpStatus::kOptimal) Require(OptimalEvidence(q, r->x, r->y, raw));
       }
     } else if (ws == LpStatus::kOptimal || cs == LpStatus::kOptimal) {
       Require(ws == cs);

@@ -15,7 +15,7 @@ struct LpOptimalityCheck {
   double primal_residual = 0.0;     ///< max_i |(Ax − b)_i| / (|b_i| + Σ_j |A_ij x_j| + max_j |A_ij|)
   double bound_violation = 0.0;     ///< max_j max(l_j − x_j, x_j − u_j, 0) / (1 + ‖x‖∞)
   double dual_infeasibility = 0.0;  ///< max_j sign violation of d_j = c_j − (Aᵀy)_j / (1 + ‖c‖∞ + Σ_i |A_ij y_i|)
-  double duality_gap = 0.0;         ///< |cᵀx − g(y)| / (1 + |cᵀx| + Σ |terms of g|), g the bounded dual function
+  double duality_gap = 0.0;         ///< |cᵀx − g(y)| / (1 + Σ_j |c_j x_j| + Σ |terms of g|), g the bounded dual function
   bool ok(double tol) const {
     return primal_residual <= tol && bound_violation <= tol && dual_infeasibility <= tol && duality_gap <= tol;
   }
@@ -182,7 +182,7 @@ LpOptimalityCheck CheckOptimality(const LpProblem<Scalar>& problem, const Eigen:
     if (s != 0.0) res = std::max(res, scale > 0.0 ? std::abs(s) / scale : inf);
   }
   out.primal_residual = res;
-  double bound = 0.0, dual_inf = 0.0, cx = 0.0, g = 0.0, g_magnitude = 0.0;
+  double bound = 0.0, dual_inf = 0.0, cx = 0.0, cx_magnitude = 0.0, g = 0.0, g_magnitude = 0.0;
   for (Eigen::Index i = 0; i < problem.rows(); ++i) {
     const double term = T::ToDouble(problem.b[i]) * T::ToDouble(y[i]);
     g += term;
@@ -201,6 +201,7 @@ LpOptimalityCheck CheckOptimality(const LpProblem<Scalar>& problem, const Eigen:
     // A sign violation of d_j against 1 + ‖c‖∞ + Σ_i |A_ij y_i|, the terms d_j is summed from.
     const double d_scale = 1.0 + cnorm + aty_magnitude;
     cx += T::ToDouble(problem.c[j]) * xj;
+    cx_magnitude += std::abs(T::ToDouble(problem.c[j]) * xj);
     // inf over [l, u] of d_j x_j: at l when d_j > 0, at u when d_j < 0.
     if (dj > 0.0) {
       if (std::isfinite(l)) g += dj * l, g_magnitude += std::abs(dj * l);
@@ -214,7 +215,7 @@ LpOptimalityCheck CheckOptimality(const LpProblem<Scalar>& problem, const Eigen:
   out.dual_infeasibility = dual_inf;
   // The gap against the terms g was summed from: duals of an ill-conditioned basis are large and
   // their rounding, not a wrong x, would otherwise dominate.
-  out.duality_gap = std::abs(cx - g) / (1.0 + std::abs(cx) + g_magnitude);
+  out.duality_gap = std::abs(cx - g) / (1.0 + cx_magnitude + g_magnitude);
   return out;
 }
 
