@@ -42,15 +42,20 @@ void Require(bool condition) {
   if (!condition) __builtin_trap();
 }
 
-// Optimality evidence at the fuzzer's tolerance. On raw data the duality gap is only held to 1e−3:
-// a tolerance-optimal vertex may miss the optimum by τ·‖c‖·Σ_j (u_j − l_j) (reduced costs within
-// τ times bound ranges of up to 1e6; corpus regression_gap_tolerance_times_range), so the gap there
-// only catches gross errors; residual, bounds and dual signs stay at 1e−6.
+// Optimality evidence at the fuzzer's tolerance. A reduced cost within τ·max(1, ‖c‖∞) of the right
+// sign counts as optimal (LP-010), so the objective may miss the optimum by up to
+// τ·max(1, ‖c‖∞)·Σ_j (u_j − l_j) over the finite ranges; on raw data with ranges up to 1e6 that
+// exceeds any relative gap (corpus regression_gap_tolerance_times_range*). The gap must be small
+// relatively or within that allowance.
 bool OptimalEvidence(const LpProblem<double>& p, const Eigen::VectorXd& x, const Eigen::VectorXd& y, bool raw) {
   const auto check = polystance::CheckOptimality(p, x, y);
   const double tol = raw ? 1e-6 : 1e-8;
-  return check.primal_residual <= tol && check.bound_violation <= tol && check.dual_infeasibility <= tol &&
-         check.duality_gap <= (raw ? 1e-3 : tol);
+  double ranges = 0.0;
+  for (Eigen::Index j = 0; j < p.cols(); ++j)
+    if (std::isfinite(p.upper[j] - p.lower[j])) ranges += p.upper[j] - p.lower[j];
+  const double tau = Solver::Options().optimality_tolerance * std::max(1.0, p.c.size() ? p.c.cwiseAbs().maxCoeff() : 0.0);
+  const bool gap_ok = check.duality_gap <= tol || check.objective_gap <= 2.0 * tau * ranges * (1.0 + 1e-9);
+  return check.primal_residual <= tol && check.bound_violation <= tol && check.dual_infeasibility <= tol && gap_ok;
 }
 
 }  // namespace

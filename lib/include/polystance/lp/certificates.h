@@ -16,6 +16,7 @@ struct LpOptimalityCheck {
   double bound_violation = 0.0;     ///< max_j max(l_j − x_j, x_j − u_j, 0) / (1 + ‖x‖∞)
   double dual_infeasibility = 0.0;  ///< max_j sign violation of d_j = c_j − (Aᵀy)_j / (1 + ‖c‖∞ + Σ_i |A_ij y_i|)
   double duality_gap = 0.0;         ///< |cᵀx − g(y)| / (1 + Σ_j |c_j x_j| + Σ |terms of g|), g the bounded dual function
+  double objective_gap = 0.0;       ///< |cᵀx − g(y)| itself (an optimum within τ of its reduced costs may miss by τ·ranges)
   bool ok(double tol) const {
     return primal_residual <= tol && bound_violation <= tol && dual_infeasibility <= tol && duality_gap <= tol;
   }
@@ -162,7 +163,7 @@ LpOptimalityCheck CheckOptimality(const LpProblem<Scalar>& problem, const Eigen:
   LpOptimalityCheck out;
   const double inf = std::numeric_limits<double>::infinity();
   if (x.size() != problem.cols() || y.size() != problem.rows()) {
-    out.primal_residual = out.bound_violation = out.dual_infeasibility = out.duality_gap = inf;
+    out.primal_residual = out.bound_violation = out.dual_infeasibility = out.duality_gap = out.objective_gap = inf;
     return out;
   }
   const double xnorm = internal::InfNorm(x), cnorm = internal::InfNorm(problem.c);
@@ -215,7 +216,8 @@ LpOptimalityCheck CheckOptimality(const LpProblem<Scalar>& problem, const Eigen:
   out.dual_infeasibility = dual_inf;
   // The gap against the terms g was summed from: duals of an ill-conditioned basis are large and
   // their rounding, not a wrong x, would otherwise dominate.
-  out.duality_gap = std::abs(cx - g) / (1.0 + cx_magnitude + g_magnitude);
+  out.objective_gap = std::abs(cx - g);
+  out.duality_gap = out.objective_gap / (1.0 + cx_magnitude + g_magnitude);
   return out;
 }
 
