@@ -46,7 +46,7 @@ void* realloc(void* ptr, size_t size) {
 namespace polystance {
 namespace {
 
-long CountMallocs(const std::function<void()>& body) {
+[[maybe_unused]] long CountMallocs(const std::function<void()>& body) {
   g_mallocs = 0;
   g_counting = true;
   body();

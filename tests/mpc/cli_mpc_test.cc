@@ -60,8 +60,12 @@ TEST(MpcCli, MPC_020_JsonOnRidgeAndStairs) {
       EXPECT_GE(j["time_ms"].get<double>(), 0.0);
       const double cost = j["cost"].get<double>();
       if (search == "fast") fast_cost = cost;
-      if (search == "exhaustive") EXPECT_NEAR(cost, fast_cost, 1e-7 * (1 + cost));
-      if (search == "mintim") EXPECT_GE(cost, fast_cost - 1e-7 * (1 + cost));
+      if (search == "exhaustive") {
+        EXPECT_NEAR(cost, fast_cost, 1e-7 * (1 + cost));
+      }
+      if (search == "mintim") {
+        EXPECT_GE(cost, fast_cost - 1e-7 * (1 + cost));
+      }
     }
   }
 }

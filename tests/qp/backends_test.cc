@@ -134,7 +134,9 @@ TEST_P(Backends, QP_011_BothBackendsAgreeOnTheTestSets) {
     }
   }
   EXPECT_GE(agreed, 30 + 10);
-  if (GetParam() == Backend::kIpm) EXPECT_EQ(refused, 0);
+  if (GetParam() == Backend::kIpm) {
+    EXPECT_EQ(refused, 0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Qp, Backends, ::testing::Values(Backend::kIpm, Backend::kActiveSet), Name);

@@ -58,12 +58,12 @@ void SolveAndCheck(const Case& c) {
 class MpcSet : public ::testing::TestWithParam<Case> {};
 TEST_P(MpcSet, QP_008_SolvedToReferenceObjective) { SolveAndCheck(GetParam()); }
 INSTANTIATE_TEST_SUITE_P(Ipm, MpcSet, ::testing::ValuesIn(Cases("mpc")),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 class MarosMeszarosSet : public ::testing::TestWithParam<Case> {};
 TEST_P(MarosMeszarosSet, QP_009_SolvedToReferenceObjective) { SolveAndCheck(GetParam()); }
 INSTANTIATE_TEST_SUITE_P(Ipm, MarosMeszarosSet, ::testing::ValuesIn(Cases("maros_meszaros")),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 }  // namespace
 }  // namespace polystance
