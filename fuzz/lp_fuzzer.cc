@@ -119,7 +119,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   // Raw doubles: keep moderate data, zero or 1e−6 ≤ |v| ≤ 1e6 — the evidence tolerances are
   // relative with an absolute floor of 1, so tinier data would pass or fail them vacuously.
+  // They must also span at most 1e6 (max/min over nonzero finite entries): the tolerances of
+  // LP-010 are 1e−9 relative, so data spread over more leaves verdicts and gaps decided by terms
+  // below the solver's resolution (corpus regression_gap_*, regression_costs_beyond_resolution).
   if (raw) {
+    double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+    auto spread = [&](double v) {
+      if (v != 0.0 && std::isfinite(v)) lo = std::min(lo, std::abs(v)), hi = std::max(hi, std::abs(v));
+    };
+    for (Eigen::Index k = 0; k < p.A.size(); ++k) spread(p.A.data()[k]);
+    for (int i = 0; i < m; ++i) spread(p.b[i]);
+    for (int j = 0; j < n; ++j) spread(p.c[j]), spread(p.lower[j]), spread(p.upper[j]);
+    if (hi > 1e6 * lo) return 0;
     auto moderate = [](double v) { return v == 0.0 || !std::isfinite(v) || (std::abs(v) >= 1e-6 && std::abs(v) <= 1e6); };
     for (int j = 0; j < n; ++j) {
       if (!moderate(p.c[j]) || !moderate(p.lower[j]) || !moderate(p.upper[j])) return 0;
