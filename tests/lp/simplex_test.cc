@@ -18,24 +18,8 @@ using Lp = LpProblem<double>;
 using Solver = Simplex<double>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Lp MakeLp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& c, const Eigen::VectorXd& l,
-          const Eigen::VectorXd& u) {
-  Lp p;
-  p.A = a;
-  p.b = b;
-  p.c = c;
-  p.lower = l;
-  p.upper = u;
-  return p;
-}
-
-Solver::Summary SolveCold(const Lp& p, const Solver::Options& options = {}) {
-  Solver solver(options);
-  solver.Load(p);
-  Solver::Summary s;
-  solver.Solve(&s);
-  return s;
-}
+using testing::MakeLp;
+using testing::SolveCold;
 
 void ExpectOptimalEvidence(const Lp& p, const Solver::Summary& s, double tol = 1e-9) {
   ASSERT_EQ(s.status, LpStatus::kOptimal) << s.FullReport();

@@ -19,24 +19,8 @@ using Lp = LpProblem<double>;
 using Solver = Simplex<double>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Lp MakeLp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& c, const Eigen::VectorXd& l,
-          const Eigen::VectorXd& u) {
-  Lp p;
-  p.A = a;
-  p.b = b;
-  p.c = c;
-  p.lower = l;
-  p.upper = u;
-  return p;
-}
-
-Solver::Summary SolveFloat(const Lp& p, const Solver::Options& options = {}) {
-  Solver solver(options);
-  solver.Load(p);
-  Solver::Summary s;
-  solver.Solve(&s);
-  return s;
-}
+using testing::MakeLp;
+using testing::SolveCold;
 
 // max x1 + x2  s.t.  3x1 + x2 ≤ 3,  x1 + 3x2 ≤ 2,  x ≥ 0: the vertex (7/8, 3/8), value 5/4.
 Lp FiveQuarters() {
@@ -213,7 +197,7 @@ TEST(ExactLp, LPX_004_VerificationCanBeSwitchedOff) {
 
 TEST(ExactLp, LPX_005_CertifiesAnExactlyOptimalFloatingBasis) {
   const Lp p = FiveQuarters();
-  const Solver::Summary s = SolveFloat(p);
+  const Solver::Summary s = SolveCold(p);
   ASSERT_EQ(s.status, LpStatus::kOptimal);
   const ExactLpResult r = CertifyFloatingOptimum(p, s);
   ASSERT_EQ(r.status, LpStatus::kOptimal) << r.BriefReport();
@@ -233,7 +217,7 @@ TEST(ExactLp, LPX_005_CertifiesAnExactlyOptimalFloatingBasis) {
 TEST(ExactLp, LPX_005_CertifiesAFloatingFarkasCertificate) {
   std::mt19937 rng(7);
   const Lp p = testing::RandomBoundedLp(rng, 6, 15, /*feasible=*/false);
-  const Solver::Summary s = SolveFloat(p);
+  const Solver::Summary s = SolveCold(p);
   ASSERT_EQ(s.status, LpStatus::kInfeasible);
   const ExactLpResult r = CertifyFloatingOptimum(p, s);
   ASSERT_EQ(r.status, LpStatus::kInfeasible) << r.BriefReport();
@@ -248,7 +232,7 @@ TEST(ExactLp, LPX_005_CertifiesAFloatingFarkasCertificate) {
 
 TEST(ExactLp, LPX_006_FallbackWhenTheFloatingBasisIsNotExactlyOptimal) {
   const Lp p = NearlyTiedObjective();
-  const Solver::Summary s = SolveFloat(p);
+  const Solver::Summary s = SolveCold(p);
   ASSERT_EQ(s.status, LpStatus::kOptimal);
   ASSERT_EQ(s.x[0], 1.0);  // the floating solver stopped at x1 = 1 (reduced cost of x2 within τ)
   const ExactLpResult r = CertifyFloatingOptimum(p, s);
@@ -275,7 +259,7 @@ TEST(ExactLp, LPX_006_FloatingOptimumOfAnExactlyInfeasibleLpFallsBack) {
       1, 1;
   const Lp p = MakeLp(a, Eigen::Vector2d(1, 1 + 6e-13), Eigen::Vector2d(1, 1), Eigen::Vector2d(0, 0),
                       Eigen::Vector2d(kInf, kInf));
-  const Solver::Summary s = SolveFloat(p);
+  const Solver::Summary s = SolveCold(p);
   ASSERT_EQ(s.status, LpStatus::kOptimal) << s.BriefReport();
   const ExactLpResult r = CertifyFloatingOptimum(p, s);
   ASSERT_EQ(r.status, LpStatus::kInfeasible) << r.BriefReport();
@@ -289,7 +273,7 @@ TEST(ExactLp, LPX_006_FloatingOptimumOfAnExactlyInfeasibleLpFallsBack) {
 TEST(ExactLp, LPX_006_IterationLimitedFloatSolveFallsBack) {
   Solver::Options options;
   options.max_iterations = 1;
-  const Solver::Summary s = SolveFloat(FiveQuarters(), options);
+  const Solver::Summary s = SolveCold(FiveQuarters(), options);
   ASSERT_EQ(s.status, LpStatus::kIterationLimit);
   const ExactLpResult r = CertifyFloatingOptimum(FiveQuarters(), s);
   ASSERT_EQ(r.status, LpStatus::kOptimal);
@@ -324,7 +308,7 @@ TEST(ExactLp, LPX_007_InvalidInputNamesTheField) {
   EXPECT_EQ(message_of([&] { SolveExact(p); }).rfind("b:", 0), 0u);
   p = FiveQuarters();
   p.c[3] = nan;
-  EXPECT_EQ(message_of([&] { CertifyFloatingOptimum(p, SolveFloat(FiveQuarters())); }).rfind("c:", 0), 0u);
+  EXPECT_EQ(message_of([&] { CertifyFloatingOptimum(p, SolveCold(FiveQuarters())); }).rfind("c:", 0), 0u);
   p = FiveQuarters();
   p.lower[1] = nan;
   EXPECT_EQ(message_of([&] { SolveExact(p); }).rfind("lower:", 0), 0u);
@@ -358,7 +342,7 @@ TEST(ExactLp, LPX_009_RandomLpsAgreeWithFloatAndAreMostlyCertified) {
   for (int trial = 0; trial < 40; ++trial) {
     const int m = 2 + trial % 9, n = m + 4 + (trial * 7) % 20;
     const Lp p = testing::RandomBoundedLp(rng, m, n, /*feasible=*/trial % 8 != 0);
-    const Solver::Summary s = SolveFloat(p);
+    const Solver::Summary s = SolveCold(p);
     const ExactLpResult exact = SolveExact(p);
     ASSERT_TRUE(exact.verified) << exact.BriefReport();
     const ExactLpResult cert = CertifyFloatingOptimum(p, s);

@@ -12,8 +12,30 @@
 #include <Eigen/Dense>
 
 #include "polystance/lp/lp_problem.h"
+#include "polystance/lp/simplex.h"
 
 namespace polystance::testing {
+
+/// {Ax = b, l ≤ x ≤ u} with objective c, written out member by member.
+inline LpProblem<double> MakeLp(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& c,
+                                const Eigen::VectorXd& l, const Eigen::VectorXd& u) {
+  LpProblem<double> p;
+  p.A = a;
+  p.b = b;
+  p.c = c;
+  p.lower = l;
+  p.upper = u;
+  return p;
+}
+
+/// One cold floating solve of p.
+inline Simplex<double>::Summary SolveCold(const LpProblem<double>& p, const Simplex<double>::Options& options = {}) {
+  Simplex<double> solver(options);
+  solver.Load(p);
+  Simplex<double>::Summary s;
+  solver.Solve(&s);
+  return s;
+}
 
 /// A random LP with m equality rows and n columns: Gaussian A (full row rank almost surely),
 /// b = A x0 for a point x0 inside [l, u] when `feasible`, bounds in [−3, 3] with some lower bounds
