@@ -1,1 +1,2 @@
 polystance_add_test(lp_exact_test SOURCES exact_lp_test.cc DEPS polystance::lp_exact)
+polystance_add_test(exact_lp_scaled_test SOURCES exact_lp_scaled_test.cc DEPS polystance::lp_exact)

@@ -3,7 +3,10 @@
 
 #include "polystance/lp_exact/exact_lp.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -272,6 +275,135 @@ ExactLpResult CertifyFloatingOptimum(const LpProblem<double>& problem, const Sim
     }
   }
   return Run(problem, summary.basis.empty() ? nullptr : &summary.basis, options, Mode::kFallback);
+}
+
+struct ExactLp::Impl {
+  ExactLpOptions options;
+  Simplex<double>::Options floating_options;
+  std::string invalid_why;  // non-empty: the exact options failed Validate
+  Simplex<double> floating;
+  Simplex<double>::Summary floating_summary;
+  QSimplex exact;
+  QSimplex::Summary exact_summary;
+};
+
+ExactLp::ExactLp(const LpProblem<double>& problem, const ExactLpOptions& options,
+                 const Simplex<double>::Options& floating_options)
+    : impl_(std::make_unique<Impl>()) {
+  problem.CheckContract();
+  std::string why;
+  if (!floating_options.Validate(&why)) throw std::invalid_argument("floating_options: " + why);
+  impl_->options = options;
+  impl_->floating_options = floating_options;
+  if (!options.Validate(&why)) impl_->invalid_why = why;
+  impl_->floating.set_options(floating_options);
+  impl_->floating.Load(problem);
+  QSimplex::Options so;
+  so.max_iterations = std::max(options.max_iterations, 0);
+  impl_->exact.set_options(so);
+  impl_->exact.Load(ToExact(problem));
+}
+
+ExactLp::~ExactLp() = default;
+ExactLp::ExactLp(ExactLp&&) noexcept = default;
+ExactLp& ExactLp::operator=(ExactLp&&) noexcept = default;
+
+Eigen::Index ExactLp::rows() const { return impl_->exact.problem().rows(); }
+Eigen::Index ExactLp::cols() const { return impl_->exact.problem().cols(); }
+
+const Simplex<double>::Summary& ExactLp::floating_summary() const { return impl_->floating_summary; }
+
+void ExactLp::SetScaledBounds(Eigen::Index j, double lower, double upper, double origin, double scale) {
+  if (j < 0 || j >= cols()) throw std::invalid_argument("j: must be in [0, " + std::to_string(cols()) + ")");
+  if (!std::isfinite(origin)) throw std::invalid_argument("origin: must be finite");
+  if (!std::isfinite(scale) || !(scale > 0.0)) throw std::invalid_argument("scale: must be finite and > 0");
+  if (std::isnan(lower) || lower == std::numeric_limits<double>::infinity())
+    throw std::invalid_argument("lower: must be finite or -inf");
+  if (std::isnan(upper) || upper == -std::numeric_limits<double>::infinity())
+    throw std::invalid_argument("upper: must be finite or +inf");
+  if (lower > upper) throw std::invalid_argument("lower: exceeds upper");
+  // (x − o)/s rounds monotonically in x, so the double twin keeps lower ≤ upper (= when fixed).
+  auto exact = [&](double x) {
+    return std::isinf(x) ? ToRational(x) : (Q(x) - Q(origin)) / Q(scale);
+  };
+  auto rounded = [&](double x) { return std::isinf(x) ? x : (x - origin) / scale; };
+  impl_->exact.SetVariableBounds(j, exact(lower), exact(upper));
+  impl_->floating.SetVariableBounds(j, rounded(lower), rounded(upper));
+}
+
+void ExactLp::SetObjective(const Eigen::VectorXd& c) {
+  if (c.size() != cols()) throw std::invalid_argument("c: must have " + std::to_string(cols()) + " entries");
+  RationalVector q(c.size());
+  for (Eigen::Index j = 0; j < c.size(); ++j) {
+    if (!std::isfinite(c[j])) throw std::invalid_argument("c: entry " + std::to_string(j) + " is not finite");
+    q[j] = Q(c[j]);
+  }
+  impl_->floating.SetObjective(c);
+  impl_->exact.SetObjective(q);
+}
+
+ExactLpResult ExactLp::Solve() {
+  const auto start = Clock::now();
+  Impl& d = *impl_;
+  ExactLpResult r;
+  if (!d.invalid_why.empty()) {
+    r.status = LpStatus::kInvalidOptions;
+    r.message = d.invalid_why;
+    return r;
+  }
+  Simplex<double>::Summary& fs = d.floating_summary;
+  LpStatus fstatus = d.floating.Solve(&fs);
+  if (fstatus != LpStatus::kOptimal && fstatus != LpStatus::kInfeasible) {
+    // A stalled or failed warm solve: once more cold, with the textbook ratio test (cf. RPH-005).
+    Simplex<double>::Options textbook = d.floating_options;
+    textbook.harris_ratio_test = false;
+    d.floating.set_options(textbook);
+    d.floating.ResetBasis();
+    fstatus = d.floating.Solve(&fs);
+    d.floating.set_options(d.floating_options);
+  }
+  const LpProblem<Q>& qp = d.exact.problem();
+  if (fstatus == LpStatus::kInfeasible) {
+    RationalVector y(fs.farkas.size());
+    bool finite = fs.farkas.size() == qp.rows();
+    for (Eigen::Index i = 0; finite && i < y.size(); ++i) {
+      finite = std::isfinite(fs.farkas[i]);
+      if (finite) y[i] = Q(fs.farkas[i]);
+    }
+    Q gap(0);
+    if (finite && FarkasGap(qp, y, &gap) && Q(0) < gap) {
+      r.status = LpStatus::kInfeasible;
+      r.message = "certified: the floating Farkas y has an exact gap > 0";
+      Export(y, &r.farkas, &r.farkas_value);
+      r.farkas_gap = RationalString(gap);
+      r.verified = r.certified = true;
+      r.x_value.resize(0);
+      r.y_value.resize(0);
+      r.time_ms = MillisecondsSince(start);
+      return r;
+    }
+  }
+  if (fs.basis.empty()) {
+    d.exact.ResetBasis();
+  } else {
+    d.exact.SetBasis(fs.basis);
+  }
+  QSimplex::Summary& es = d.exact_summary;
+  d.exact.Solve(&es);
+  Fill(es, qp, d.options.verify, &r);
+  r.certified = fstatus == LpStatus::kOptimal && r.status == LpStatus::kOptimal && es.iterations == 0 &&
+                es.basis_repairs == 0;
+  r.fallback_used = !r.certified;
+  if (r.certified) {
+    r.message = "certified: the floating basis is exactly optimal";
+  } else {
+    r.message = "fallback: the floating " + std::string(ToString(fstatus)) +
+                " basis is not exactly right; exact simplex from it took " + std::to_string(es.iterations) +
+                " iterations, " + r.message;
+  }
+  if (fstatus != LpStatus::kOptimal) d.floating.ResetBasis();
+  r.time_ms = MillisecondsSince(start);
+  return r;
 }
 
 bool CheckFarkasExact(const LpProblem<double>& problem, const Eigen::VectorXd& y, std::string* gap) {

@@ -4,6 +4,7 @@
 /// instantiated over CGAL::Gmpq inside the module; this header is GMP-free: exact values are
 /// returned as rational strings "p/q" (lowest terms, "p" for integers) beside their doubles.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -82,5 +83,43 @@ ExactLpResult CertifyFloatingOptimum(const LpProblem<double>& problem, const Sim
 /// gap then in *gap (if given). Throws std::invalid_argument (`y:`) on a size mismatch or a
 /// non-finite entry, and per LpProblem::CheckContract.
 bool CheckFarkasExact(const LpProblem<double>& problem, const Eigen::VectorXd& y, std::string* gap = nullptr);
+
+
+/// One LP held in rationals and in double side by side, re-solved for many objectives and column
+/// bounds (LPX-010). A column's bounds may be exact rationals that no double represents: given as
+/// (value − origin)/scale of doubles — e.g. a normalized CoM coordinate c' = (v − o)/L, which
+/// rounds when computed in double. The double twin holds their rounded values.
+class ExactLp {
+ public:
+  /// Converts `problem` exactly once. Throws std::invalid_argument per LpProblem::CheckContract
+  /// (LPX-007) and (`floating_options: …`) if they fail Validate; invalid exact options make every
+  /// Solve return kInvalidOptions (LPX-008).
+  explicit ExactLp(const LpProblem<double>& problem, const ExactLpOptions& options = {},
+                   const Simplex<double>::Options& floating_options = {});
+  ~ExactLp();
+  ExactLp(ExactLp&&) noexcept;
+  ExactLp& operator=(ExactLp&&) noexcept;
+
+  Eigen::Index rows() const;
+  Eigen::Index cols() const;
+  /// Column j's bounds become exactly (lower − origin)/scale and (upper − origin)/scale; ±∞ stay
+  /// infinite, lower = upper fixes the column. Throws std::invalid_argument naming `j`, `lower`,
+  /// `upper`, `origin` or `scale` (finite, scale > 0, lower ≤ upper, not +∞/−∞ on the wrong side).
+  void SetScaledBounds(Eigen::Index j, double lower, double upper, double origin, double scale);
+  /// Replaces the objective (exactly, and in the double twin). Throws std::invalid_argument (`c:`).
+  void SetObjective(const Eigen::VectorXd& c);
+  /// The fast certified path on the current data (LPX-011): a floating solve of the rounded problem,
+  /// warm-started from the previous floating basis, then its basis recomputed exactly
+  /// (CertifyFloatingOptimum semantics: `certified` or `fallback_used`); an infeasible floating
+  /// verdict is certified by its Farkas y (exact gap > 0). With a zero objective this is an exact
+  /// feasibility check whose fallback is the exact phase 1 (LPX-012).
+  ExactLpResult Solve();
+  /// The floating solve of the last Solve (its basis, iterations, time).
+  const Simplex<double>::Summary& floating_summary() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace polystance
