@@ -1,15 +1,18 @@
 // `polystance polyhedron SCENARIO [--stance NAME] [--precision EPS] [--max-iterations N]
-// [--method projection|prisms|cwc] [--arithmetic double] [--measure support-gap|uncertainty-volume]
-// [--mesh FILE.off|.ply|.obj]` (DESIGN.md §8, spec/cli.md CLI-005): the robust CoM polyhedron of
-// a stance (all stances when --stance is omitted), inner and outer approximations; with cwc both are
-// the polyhedron of the contact-wrench-cone method (spec/cwc.md).
+// [--method projection|prisms|cwc] [--arithmetic double|exact] [--exact-loop floating|exact]
+// [--measure support-gap|uncertainty-volume] [--mesh FILE.off|.ply|.obj]` (DESIGN.md §8, spec/cli.md
+// CLI-005): the robust CoM polyhedron of a stance (all stances when --stance is omitted), inner and
+// outer approximations; with cwc both are the polyhedron of the contact-wrench-cone method
+// (spec/cwc.md); with exact arithmetic the exact polyhedron (spec/exact_polyhedron.md).
 #include <iostream>
 #include <memory>
 
 #include "cli_common.h"
+#include "polystance/geometry/hausdorff.h"
 #include "polystance/geometry/mesh_io.h"
 #include "polystance/stability/cwc.h"
 #include "polystance/stability/robust_polyhedron.h"
+#include "polystance/stability_exact/exact_polyhedron.h"
 
 namespace polystance::cli {
 namespace {
@@ -19,6 +22,7 @@ struct PolyhedronOptions {
   std::string stance;
   std::string method = "projection";
   std::string arithmetic = "double";
+  std::string exact_loop = "floating";
   std::string measure = "support-gap";
   std::string mesh;
   double precision = ProjectionOptions{}.precision;
@@ -78,13 +82,51 @@ nlohmann::json CwcJson(const CwcPolyhedron& r, const PolyhedronOptions& o) {
                    {"intersection_time_ms", r.intersection_time_ms}}}};
 }
 
+nlohmann::json ExactPolytopeJson(const ExactPolytope& p) {
+  return {{"vertices", p.vertices}, {"halfspaces", p.halfspaces}, {"volume", p.volume}};
+}
+
+// Doubles as for double arithmetic (nearest to the exact values), the exact values under `exact`.
+nlohmann::json ExactJson(const ExactPolyhedron& r, const PolyhedronOptions& o) {
+  double hausdorff = 0.0;
+  if (!r.inner.rounded.empty() && !r.outer.rounded.empty())
+    hausdorff = geometry::Hausdorff(r.inner.rounded, r.outer.rounded).distance;
+  return {{"status", ToString(r.status)},
+          {"message", r.message},
+          {"stance", r.stance},
+          {"method", o.method},
+          {"arithmetic", o.arithmetic},
+          {"iterations", r.iterations},
+          {"lp_solves", r.support_queries},
+          {"lp_iterations", r.exact_iterations + r.float_iterations},
+          {"time_ms", r.time_ms},
+          {"inner", PolytopeJson(r.inner.rounded, r.inner.volume_value)},
+          {"outer", PolytopeJson(r.outer.rounded, r.outer.volume_value)},
+          {"gap", {{"volume", r.gap_volume_value}, {"hausdorff", hausdorff}}},
+          {"affine_dimension", r.affine_dimension},
+          {"exact", {{"loop", o.exact_loop},
+                     {"inner", ExactPolytopeJson(r.inner)},
+                     {"outer", ExactPolytopeJson(r.outer)},
+                     {"gap_volume", r.gap_volume},
+                     {"certified_queries", r.certified_queries},
+                     {"fallback_queries", r.fallback_queries},
+                     {"exact_iterations", r.exact_iterations},
+                     {"float_lp_ms", r.float_lp_ms},
+                     {"exact_lp_ms", r.exact_lp_ms},
+                     {"exact_geometry_ms", r.exact_geometry_ms}}}};
+}
+
 int RunPolyhedron(const PolyhedronOptions& o) {
   if (o.method != "projection" && o.method != "prisms" && o.method != "cwc") {
     std::cerr << "--method: '" << o.method << "' is not available in this build (available: projection, prisms, cwc)\n";
     return kExitUsage;
   }
-  if (o.arithmetic != "double") {
-    std::cerr << "--arithmetic: '" << o.arithmetic << "' is not available in this build (available: double)\n";
+  if (o.arithmetic != "double" && o.arithmetic != "exact") {
+    std::cerr << "--arithmetic: '" << o.arithmetic << "' is not available (available: double, exact)\n";
+    return kExitUsage;
+  }
+  if (o.arithmetic == "exact" && o.method != "projection") {
+    std::cerr << "--arithmetic: exact is available with --method projection only, not '" << o.method << "'\n";
     return kExitUsage;
   }
   auto scenario = LoadScenarioArgument(o.scenario);
@@ -115,8 +157,25 @@ int RunPolyhedron(const PolyhedronOptions& o) {
     std::cerr << "--" << why << "\n";
     return kExitUsage;
   }
+  ExactPolyhedronOptions exact_options;
+  exact_options.projection = options.projection;
+  exact_options.loop = o.exact_loop == "exact" ? ExactLoop::kExact : ExactLoop::kFloatingCertified;
   nlohmann::json all = nlohmann::json::array();
   for (std::size_t index : stances) {
+    if (o.arithmetic == "exact") {
+      const ExactPolyhedron r = ComputeExactPolyhedron(*scenario, index, exact_options);
+      if (o.format == Format::kText) std::cout << r.BriefReport() << "\n";
+      all.push_back(ExactJson(r, o));
+      if (!o.mesh.empty()) {
+        if (r.inner.rounded.empty()) {
+          std::cerr << "--mesh: no inner polyhedron to write (status " << ToString(r.status) << ")\n";
+        } else if (!geometry::WriteMeshFile(o.mesh, r.inner.rounded, &why)) {
+          std::cerr << "--mesh: " << why << "\n";
+          return kExitUsage;
+        }
+      }
+      continue;
+    }
     if (o.method == "cwc") {
       const CwcPolyhedron r = ComputeCwcPolyhedron(*scenario, index);
       if (o.format == Format::kText) std::cout << r.BriefReport() << "\n";
@@ -154,7 +213,9 @@ const bool kRegistered = RegisterCommand({"polyhedron", "Robust CoM polyhedron o
   app.add_option("--precision", o->precision, "Stop when vol(outer) - vol(inner) <= EPS [m^3]")->capture_default_str();
   app.add_option("--max-iterations", o->max_iterations, "Cap on support LPs after the initial six")->capture_default_str();
   app.add_option("--method", o->method, "projection (recursive projection), prisms (one prism per vertex of G by 2D projection) or cwc (contact wrench cone)")->capture_default_str();
-  app.add_option("--arithmetic", o->arithmetic, "double")->capture_default_str();
+  app.add_option("--arithmetic", o->arithmetic, "double, or exact (GMP rationals; with --method projection)")->capture_default_str();
+  app.add_option("--exact-loop", o->exact_loop, "With exact arithmetic: floating (floating directions, exact answers and polytopes) or exact (the whole projection in rationals)")
+      ->check(CLI::IsMember({"floating", "exact"}))->capture_default_str();
   app.add_option("--measure", o->measure, "Next facet by support-gap or uncertainty-volume")
       ->check(CLI::IsMember({"support-gap", "uncertainty-volume"}))->capture_default_str();
   app.add_option("--mesh", o->mesh, "Write the inner polyhedron as a mesh (.off, .ply, .obj)");

@@ -200,7 +200,7 @@ TEST(Cli, CLI_005_PolyhedronJsonMeshAndErrors) {
   const CliRun nope = Polystance("polyhedron sample:ridge --stance start --method nope");
   EXPECT_EQ(nope.status, 2);
   EXPECT_NE(nope.err.find("available: projection, prisms, cwc"), std::string::npos) << nope.err;
-  EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --arithmetic exact").status, 2);
+  EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --arithmetic quad").status, 2);
   EXPECT_EQ(Polystance("polyhedron sample:ridge --stance start --mesh out.stl").status, 2);
   const CliRun negative = Polystance("polyhedron sample:ridge --stance start --precision -1");
   EXPECT_EQ(negative.status, 2);

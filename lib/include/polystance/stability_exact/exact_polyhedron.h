@@ -1,0 +1,98 @@
+#pragma once
+/// \file The robust CoM polyhedron in exact rational arithmetic (DESIGN.md §3 "exact path";
+/// spec/exact_polyhedron.md EXP-*): the same RecursiveProjection as the floating path, over
+/// CGAL::Gmpq, with exact hulls and cuts and an exact support oracle. GMP-free: exact numbers come
+/// out as rational strings "p/q" beside their doubles.
+///
+/// What "exact" means here: the robust LP of a stance is built once in double (its cone generators
+/// R_i(μ cos θ_k, μ sin θ_k, 1) are irrational in general); the exact path computes
+///   S = {c ∈ box : c' = (c − o)/L satisfies the LP's constraints for some λ'}
+/// exactly for that double data (every double is a dyadic rational), with the box bounds of c'
+/// taken exactly from the scenario's box (not from their rounded doubles).
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "polystance/core/scenario.h"
+#include "polystance/geometry/polytope_3.h"
+#include "polystance/stability/recursive_projection.h"
+
+namespace polystance {
+
+/// How each exact support value is obtained (EXP-002).
+enum class ExactSupportPath {
+  /// Fast certified path: a floating simplex solves the query; its optimal basis is recomputed in
+  /// rationals (x_B = B⁻¹(b − N x_N), y = B⁻ᵀc_B); primal and dual feasible ⇒ exactly optimal;
+  /// otherwise the exact simplex continues from that basis (a fallback, counted).
+  kCertified,
+  /// The exact simplex alone, warm-started from its previous exact optimal basis.
+  kExactSimplex,
+};
+const char* ToString(ExactSupportPath path);
+
+/// Which loop chooses the directions (EXP-001).
+enum class ExactLoop {
+  /// The floating RecursiveProjection chooses unit directions d; every answer is the exact one for
+  /// d (support_path), fed back rounded; at the end the exact inner hull of the exact support
+  /// points and the exact outer cut by every (d, h(d)) are built once. Exact I ⊆ S ⊆ O; the gap is
+  /// computed exactly (it can differ from the floating loop's stopping estimate by rounding).
+  kFloatingCertified,
+  /// RecursiveProjection<CGAL::Gmpq>: exact facet normals, exact hull and cuts at every iteration
+  /// (the reference; much slower: the rationals grow with every cut).
+  kExact,
+};
+const char* ToString(ExactLoop loop);
+
+struct ExactPolyhedronOptions {
+  /// ε, iteration cap and measure as for double; the tolerances are unused (exact tests are exact).
+  ProjectionOptions projection;
+  ExactLoop loop = ExactLoop::kFloatingCertified;
+  ExactSupportPath support_path = ExactSupportPath::kCertified;
+  /// Cap on exact simplex iterations per query (a query over the cap fails: status numerical_failure).
+  int max_exact_iterations = 100000;
+  bool Validate(std::string* why) const;
+};
+
+/// A polytope with exact coordinates: `rounded` holds the nearest doubles (unit normals), the
+/// strings the exact values; vertices[k] ↔ rounded.vertices[k], halfspaces[k] ↔ rounded.halfspaces[k]
+/// with nᵀc ≤ b for (n_x, n_y, n_z, b) exact (n not normalized).
+struct ExactPolytope {
+  geometry::Polytope3d rounded;
+  std::vector<std::array<std::string, 3>> vertices;
+  std::vector<std::array<std::string, 4>> halfspaces;
+  std::string volume = "0";
+  double volume_value = 0.0;
+};
+
+struct ExactPolyhedron {
+  std::string stance;
+  ProjectionStatus status = ProjectionStatus::kNotRun;
+  std::string message = "ComputeExactPolyhedron was not called.";
+  ExactPolytope inner;  ///< I = conv(exact support points) ⊆ S, exactly
+  ExactPolytope outer;  ///< O = box ∩ {dᵀc ≤ h(d)} ⊇ S, exactly
+  std::string gap_volume = "0";  ///< vol(O) − vol(I), exact
+  double gap_volume_value = 0.0;
+  int affine_dimension = 3;
+  int iterations = 0;
+  int support_queries = 0;
+  int final_facets = 0;
+  /// kCertified: queries whose floating basis was exactly optimal / that needed the exact simplex.
+  int certified_queries = 0;
+  int fallback_queries = 0;
+  long exact_iterations = 0;   ///< exact simplex iterations over all queries
+  long float_iterations = 0;   ///< floating simplex iterations (kCertified)
+  double float_lp_ms = 0.0;    ///< time in the floating LPs (kCertified)
+  double exact_lp_ms = 0.0;    ///< time in the exact LPs (recomputation and pivots)
+  double exact_geometry_ms = 0.0;  ///< kFloatingCertified: the final exact hull and cuts
+  double time_ms = 0.0;        ///< the whole computation
+  std::string BriefReport() const;
+};
+
+/// Computes the exact robust polyhedron of stance `stance_index` (EXP-001). Throws
+/// std::out_of_range for a bad index; invalid options give status kInvalidOptions.
+ExactPolyhedron ComputeExactPolyhedron(const Scenario& scenario, std::size_t stance_index,
+                                       const ExactPolyhedronOptions& options = {});
+
+}  // namespace polystance

@@ -1,0 +1,255 @@
+// The exact robust polyhedron (spec/exact_polyhedron.md): RecursiveProjection over CGAL::Gmpq
+// with an exact support oracle on the stance's robust LP. The only translation unit that
+// instantiates the projection and the geometry templates over rationals for the library.
+
+#include "polystance/stability_exact/exact_polyhedron.h"
+
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+#include "lp_exact/gmpq_lp_traits.h"
+#include "polystance/geometry/gmpq_traits.h"
+#include "polystance/stability/recursive_projection.h"
+#include "polystance/stability/robust_lp.h"
+
+namespace polystance {
+namespace {
+
+using Q = CGAL::Gmpq;
+using QVec3 = geometry::Vec3T<Q>;
+using QSimplex = Simplex<Q>;
+using Clock = std::chrono::steady_clock;
+using internal::RationalString;
+using internal::ToRational;
+
+double MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+QVec3 ToExact(const Vec3& v) { return {Q(v.x()), Q(v.y()), Q(v.z())}; }
+
+// The support LP of `lp` in rationals, with the bounds of c' = (c − o)/L computed exactly from
+// the box (the double LP holds them rounded).
+LpProblem<Q> ExactSupportProblem(const RobustLp& lp) {
+  const LpProblem<double>& p = lp.support_problem();
+  LpProblem<Q> q;
+  q.A.resize(p.rows(), p.cols());
+  for (Eigen::Index j = 0; j < p.cols(); ++j)
+    for (Eigen::Index i = 0; i < p.rows(); ++i) q.A(i, j) = ToRational(p.A(i, j));
+  q.b.resize(p.rows());
+  for (Eigen::Index i = 0; i < p.rows(); ++i) q.b[i] = ToRational(p.b[i]);
+  q.c = LpProblem<Q>::Vector::Zero(p.cols());
+  q.lower.resize(p.cols());
+  q.upper.resize(p.cols());
+  for (Eigen::Index j = 0; j < p.cols(); ++j) {
+    q.lower[j] = ToRational(p.lower[j]);
+    q.upper[j] = ToRational(p.upper[j]);
+  }
+  const RobustModel& model = lp.model();
+  const QVec3 origin = ToExact(model.origin());
+  const Q length(model.length_scale());
+  for (int axis = 0; axis < 3; ++axis) {
+    q.lower[axis] = (Q(model.box().min()[axis]) - origin[axis]) / length;
+    q.upper[axis] = (Q(model.box().max()[axis]) - origin[axis]) / length;
+  }
+  return q;
+}
+
+// h(d) = max dᵀc over S, exactly (EXP-002): the point is an exact vertex of S, the value dᵀpoint.
+class ExactSupportOracle {
+ public:
+  ExactSupportOracle(RobustModel model, const ExactPolyhedronOptions& options, ExactPolyhedron* stats)
+      : floating_(std::move(model)), options_(options), stats_(stats) {
+    const RobustModel& m = floating_.model();
+    origin_ = ToExact(m.origin());
+    length_ = Q(m.length_scale());
+    QSimplex::Options so;
+    so.max_iterations = options.max_exact_iterations;
+    exact_.set_options(so);
+    exact_.Load(ExactSupportProblem(floating_));
+    objective_ = QSimplex::Vector::Zero(exact_.problem().cols());
+  }
+
+  /// The exact answer for direction d; `rounded` is d in double (the floating LP's objective).
+  SupportAnswer<Q> Solve(const QVec3& d, const Vec3& rounded) {
+    // max dᵀc = dᵀo + L·max dᵀc' (L > 0): minimize −dᵀc'.
+    for (int axis = 0; axis < 3; ++axis) objective_[axis] = -d[axis];
+    exact_.SetObjective(objective_);
+    bool from_floating = false;
+    if (options_.support_path == ExactSupportPath::kCertified) {
+      const auto t0 = Clock::now();
+      const SupportResult floating = floating_.Support(rounded);
+      stats_->float_lp_ms += MillisecondsSince(t0);
+      stats_->float_iterations += floating.iterations;
+      const LpBasis& basis = floating_.last_support_summary().basis;
+      if ((floating.status == LpStatus::kOptimal || floating.status == LpStatus::kInfeasible) && !basis.empty()) {
+        exact_.SetBasis(basis);
+        from_floating = floating.status == LpStatus::kOptimal;
+      }
+    }
+    const auto t1 = Clock::now();
+    exact_.Solve(&summary_);
+    stats_->exact_lp_ms += MillisecondsSince(t1);
+    stats_->exact_iterations += summary_.iterations;
+    if (options_.support_path == ExactSupportPath::kCertified) {
+      const bool certified = from_floating && summary_.status == LpStatus::kOptimal && summary_.iterations == 0 &&
+                             summary_.basis_repairs == 0;
+      ++(certified ? stats_->certified_queries : stats_->fallback_queries);
+    }
+    SupportAnswer<Q> answer;
+    if (summary_.status == LpStatus::kOptimal) {
+      answer.status = SupportStatus::kOptimal;
+      for (int axis = 0; axis < 3; ++axis) answer.point[axis] = origin_[axis] + length_ * summary_.x[axis];
+      answer.value = geometry::Dot(d, answer.point);
+    } else if (summary_.status == LpStatus::kInfeasible) {
+      answer.status = SupportStatus::kEmpty;
+    } else {
+      answer.status = SupportStatus::kFailure;  // iteration cap; unbounded cannot happen in the box
+    }
+    return answer;
+  }
+
+  /// The oracle of the exact loop: d is an exact facet normal.
+  SupportAnswer<Q> operator()(const QVec3& d) {
+    return Solve(d, Vec3(CGAL::to_double(d.x), CGAL::to_double(d.y), CGAL::to_double(d.z)));
+  }
+
+ private:
+  RobustLp floating_;
+  ExactPolyhedronOptions options_;
+  ExactPolyhedron* stats_;
+  QSimplex exact_;
+  QSimplex::Vector objective_;
+  QSimplex::Summary summary_;
+  QVec3 origin_;
+  Q length_;
+};
+
+ExactPolytope Export(const geometry::Polytope3<Q>& p, Q* volume_out) {
+  ExactPolytope out;
+  out.rounded = geometry::ToDoublePolytope(p);
+  for (const auto& v : p.vertices) out.vertices.push_back({RationalString(v.x), RationalString(v.y), RationalString(v.z)});
+  for (const auto& h : p.halfspaces)
+    out.halfspaces.push_back(
+        {RationalString(h.normal.x), RationalString(h.normal.y), RationalString(h.normal.z), RationalString(h.offset)});
+  const Q volume = geometry::PolytopeVolume(p);
+  out.volume = RationalString(volume);
+  out.volume_value = CGAL::to_double(volume);
+  *volume_out = volume;
+  return out;
+}
+
+template <class T>
+void Finish(const ProjectionResult<T>& p, const Q& inner_volume, const Q& outer_volume, ExactPolyhedron* r) {
+  r->status = p.status;
+  r->message = p.message;
+  const Q gap = outer_volume - inner_volume;
+  r->gap_volume = RationalString(gap);
+  r->gap_volume_value = CGAL::to_double(gap);
+  r->affine_dimension = p.affine_dimension;
+  r->iterations = p.iterations;
+  r->support_queries = p.support_queries;
+  r->final_facets = p.final_facets;
+}
+
+}  // namespace
+
+const char* ToString(ExactLoop loop) { return loop == ExactLoop::kExact ? "exact" : "floating_certified"; }
+
+const char* ToString(ExactSupportPath path) {
+  return path == ExactSupportPath::kCertified ? "certified" : "exact_simplex";
+}
+
+bool ExactPolyhedronOptions::Validate(std::string* why) const {
+  if (!projection.Validate(why)) return false;
+  if (max_exact_iterations < 0) {
+    if (why) *why = "max_exact_iterations: must be >= 0";
+    return false;
+  }
+  return true;
+}
+
+std::string ExactPolyhedron::BriefReport() const {
+  std::ostringstream out;
+  out << "stance " << stance << " (exact): " << ToString(status) << ", " << inner.vertices.size()
+      << " inner vertices, vol(I) " << inner.volume_value << " m^3, gap " << gap_volume_value << " m^3, "
+      << support_queries << " LPs (" << certified_queries << " certified, " << fallback_queries << " fallbacks, "
+      << exact_iterations << " exact iterations), " << time_ms << " ms";
+  return out.str();
+}
+
+ExactPolyhedron ComputeExactPolyhedron(const Scenario& scenario, std::size_t stance_index,
+                                       const ExactPolyhedronOptions& options) {
+  const auto start = Clock::now();
+  if (stance_index >= scenario.stances.size())
+    throw std::out_of_range("stance_index " + std::to_string(stance_index) + " >= " +
+                            std::to_string(scenario.stances.size()));
+  ExactPolyhedron result;
+  result.stance = scenario.stances[stance_index].name;
+  std::string why;
+  if (!options.Validate(&why)) {
+    result.status = ProjectionStatus::kInvalidOptions;
+    result.message = why;
+    return result;
+  }
+  RobustModel model(scenario, scenario.stances[stance_index]);
+  const QVec3 box_min = ToExact(model.box().min()), box_max = ToExact(model.box().max());
+  const geometry::Vec3d box_min_d = geometry::FromEigen<double>(model.box().min()),
+                        box_max_d = geometry::FromEigen<double>(model.box().max());
+  ExactSupportOracle oracle(std::move(model), options, &result);
+  if (options.loop == ExactLoop::kExact) {
+    const ProjectionResult<Q> p = RecursiveProjection<Q>(oracle, box_min, box_max, options.projection);
+    Q inner_volume(0), outer_volume(0);
+    result.inner = Export(p.inner, &inner_volume);
+    result.outer = Export(p.outer, &outer_volume);
+    Finish(p, inner_volume, outer_volume, &result);
+  } else {
+    // The floating loop on exact answers rounded; the exact polytopes from the exact answers.
+    std::vector<QVec3> points;
+    std::vector<std::pair<QVec3, Q>> cuts;
+    auto floating_oracle = [&](const geometry::Vec3d& d) {
+      const QVec3 exact_d{Q(d.x), Q(d.y), Q(d.z)};
+      const SupportAnswer<Q> exact = oracle.Solve(exact_d, geometry::ToEigen(d));
+      SupportAnswer<double> out;
+      out.status = exact.status;
+      if (exact.status == SupportStatus::kOptimal) {
+        points.push_back(exact.point);
+        cuts.emplace_back(exact_d, exact.value);
+        out.point = {CGAL::to_double(exact.point.x), CGAL::to_double(exact.point.y), CGAL::to_double(exact.point.z)};
+        out.value = CGAL::to_double(exact.value);
+      }
+      return out;
+    };
+    const ProjectionResult<double> p = RecursiveProjection<double>(floating_oracle, box_min_d, box_max_d, options.projection);
+    const auto t0 = Clock::now();
+    geometry::OuterPolytope3<Q> outer(box_min, box_max);
+    std::int64_t tag = 0;
+    for (const auto& [d, h] : cuts) outer.Cut(d, h, tag++);
+    Q inner_volume(0), outer_volume(0);
+    result.outer = Export(outer.ToPolytope(), &outer_volume);
+    ProjectionResult<Q> exact;
+    exact.status = p.status;
+    exact.message = p.message;
+    if (p.status == ProjectionStatus::kOk || p.status == ProjectionStatus::kIterationLimit ||
+        p.status == ProjectionStatus::kNumericalFailure) {
+      geometry::ConvexHull3<Q> hull;
+      if (hull.Build(points) == geometry::HullStatus::kOk) {
+        result.inner = Export(hull.ToPolytope(), &inner_volume);
+      } else if (p.status != ProjectionStatus::kNumericalFailure) {
+        exact.status = ProjectionStatus::kDegenerate;
+        exact.message = "the exact support points span no volume";
+      }
+    }
+    result.exact_geometry_ms = MillisecondsSince(t0);
+    exact.affine_dimension = p.affine_dimension;
+    exact.iterations = p.iterations;
+    exact.support_queries = p.support_queries;
+    exact.final_facets = p.final_facets;
+    Finish(exact, inner_volume, outer_volume, &result);
+  }
+  result.time_ms = MillisecondsSince(start);
+  return result;
+}
+
+}  // namespace polystance

@@ -1,0 +1,115 @@
+// The exact robust polyhedron (spec/exact_polyhedron.md EXP-*): exact recovery of a polytope,
+// both loops and both support paths, agreement with the floating path, statuses and inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "polystance/stability/robust_polyhedron.h"
+#include "polystance/stability_exact/exact_polyhedron.h"
+#include "polystance/testing/scenario_builders.h"
+
+namespace polystance {
+namespace {
+
+using testing::FlatSquare;
+using testing::Sample;
+
+const Vec3 kLo(-1, -1, 0.2), kHi(1, 1, 1.2);
+
+ExactPolyhedronOptions Options(double precision, ExactLoop loop, ExactSupportPath path = ExactSupportPath::kCertified) {
+  ExactPolyhedronOptions o;
+  o.projection.precision = precision;
+  o.loop = loop;
+  o.support_path = path;
+  return o;
+}
+
+// max over halfspaces of nᵀc − b for the rounded polytope (unit normals): > 0 outside.
+double Violation(const geometry::Polytope3d& p, const geometry::Vec3d& c) {
+  double worst = -INFINITY;
+  for (const auto& h : p.halfspaces) worst = std::max(worst, geometry::Dot(h.normal, c) - h.offset);
+  return worst;
+}
+
+TEST(ExactPolyhedron, EXP_001_EXP_002_FlatSquareIsRecoveredExactlyByEveryLoopAndPath) {
+  // A polytope: with precision 0 the exact projection ends with I = O = S, gap exactly 0.
+  const Scenario s = FlatSquare(0.1, 10.0, 0.5, kLo, kHi);
+  const double k = 0.5 / 9.81;
+  const double volume = 4.0 / (3.0 * k) * (std::pow(0.1 - k * 0.2, 3) - std::pow(0.1 - k * 1.2, 3));
+  std::string reference_volume;
+  for (ExactLoop loop : {ExactLoop::kFloatingCertified, ExactLoop::kExact}) {
+    for (ExactSupportPath path : {ExactSupportPath::kCertified, ExactSupportPath::kExactSimplex}) {
+      const ExactPolyhedron r = ComputeExactPolyhedron(s, 0, Options(0.0, loop, path));
+      SCOPED_TRACE(std::string(ToString(loop)) + " " + ToString(path));
+      ASSERT_EQ(r.status, ProjectionStatus::kOk) << r.message;
+      EXPECT_EQ(r.gap_volume, "0");
+      EXPECT_EQ(r.inner.volume, r.outer.volume);
+      EXPECT_EQ(r.inner.vertices.size(), 8u);
+      EXPECT_NEAR(r.inner.volume_value, volume, 1e-12);
+      if (reference_volume.empty()) reference_volume = r.inner.volume;
+      EXPECT_EQ(r.inner.volume, reference_volume);  // the same exact set, whichever way
+      if (path == ExactSupportPath::kCertified) {
+        EXPECT_EQ(r.certified_queries + r.fallback_queries, r.support_queries);
+        EXPECT_GT(r.certified_queries, 0);
+      } else {
+        EXPECT_EQ(r.certified_queries + r.fallback_queries, 0);
+      }
+      for (std::size_t v = 0; v < r.inner.vertices.size(); ++v) {
+        const auto& c = r.inner.rounded.vertices[v];
+        EXPECT_NEAR(std::abs(c.x), 0.1 - k * c.z, 1e-12);
+        EXPECT_NEAR(std::abs(c.y), 0.1 - k * c.z, 1e-12);
+      }
+    }
+  }
+}
+
+TEST(ExactPolyhedron, EXP_003_AgreesWithTheFloatingPath) {
+  const Scenario s = Sample("ridge");
+  for (std::size_t stance : {std::size_t{0}, std::size_t{1}}) {
+    RobustPolyhedronOptions fo;
+    fo.projection.precision = 1e-3;
+    const RobustPolyhedron f = ComputeRobustPolyhedron(s, stance, fo);
+    const ExactPolyhedron e = ComputeExactPolyhedron(s, stance, Options(1e-3, ExactLoop::kFloatingCertified));
+    ASSERT_EQ(f.status(), ProjectionStatus::kOk);
+    ASSERT_EQ(e.status, ProjectionStatus::kOk) << e.message;
+    // Each inner lies in the other's outer (up to the floating path's tolerances).
+    for (const auto& v : e.inner.rounded.vertices) EXPECT_LE(Violation(f.projection.outer, v), 1e-9);
+    for (const auto& v : f.projection.inner.vertices) EXPECT_LE(Violation(e.outer.rounded, v), 1e-9);
+    EXPECT_LE(e.gap_volume_value, 1e-3 * 1.2);  // the floating loop stops on its own estimate of the gap
+    EXPECT_NEAR(e.inner.volume_value, f.projection.inner_volume, 1e-3);
+    EXPECT_GE(e.gap_volume_value, 0.0);
+  }
+}
+
+TEST(ExactPolyhedron, EXP_004_OutcomesAndInputs) {
+  {  // a box that excludes every robust point: empty, from an exact infeasibility.
+    const Scenario s = FlatSquare(0.1, 10.0, 0.5, Vec3(0.5, 0.5, 0.2), Vec3(1, 1, 1.2));
+    for (ExactLoop loop : {ExactLoop::kFloatingCertified, ExactLoop::kExact})
+      EXPECT_EQ(ComputeExactPolyhedron(s, 0, Options(1e-3, loop)).status, ProjectionStatus::kEmpty);
+  }
+  {  // collinear contacts with G = {0}: no interior.
+    Scenario s = FlatSquare(0.1, 1.0, 0.5, kLo, kHi);
+    s.acceleration_polytope = AccelerationPolytope({Vec3::Zero()});
+    s.stances[0].contacts = {Contact::Point("a", Vec3(-0.1, 0, 0), Mat3::Identity(), 1.0),
+                             Contact::Point("b", Vec3(0.1, 0, 0), Mat3::Identity(), 1.0)};
+    for (ExactLoop loop : {ExactLoop::kFloatingCertified, ExactLoop::kExact}) {
+      const ExactPolyhedron r = ComputeExactPolyhedron(s, 0, Options(1e-3, loop));
+      EXPECT_EQ(r.status, ProjectionStatus::kDegenerate) << ToString(loop);
+      EXPECT_TRUE(r.inner.vertices.empty());
+    }
+  }
+  const Scenario s = FlatSquare(0.1, 10.0, 0.5, kLo, kHi);
+  ExactPolyhedronOptions bad;
+  bad.projection.precision = -1.0;
+  const ExactPolyhedron r = ComputeExactPolyhedron(s, 0, bad);
+  EXPECT_EQ(r.status, ProjectionStatus::kInvalidOptions);
+  EXPECT_NE(r.message.find("precision"), std::string::npos);
+  bad = ExactPolyhedronOptions{};
+  bad.max_exact_iterations = -1;
+  EXPECT_NE(ComputeExactPolyhedron(s, 0, bad).message.find("max_exact_iterations"), std::string::npos);
+  EXPECT_THROW(ComputeExactPolyhedron(s, 7), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace polystance
