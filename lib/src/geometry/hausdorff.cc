@@ -23,6 +23,9 @@ Vec3d ClosestOnSegment(const Vec3d& p, const Vec3d& a, const Vec3d& b) {
 
 double DistanceToPolytope(const Vec3d& p, const Polytope3d& poly, Vec3d* closest) {
   if (poly.empty() || poly.faces.empty()) throw std::invalid_argument("polytope is empty");
+  // The nearest point q of a convex polytope lies on a facet that p violates: p − q = Σ λ_k n_k
+  // (λ ≥ 0) over the facets through q, so Σ λ_k (n_kᵀp − b_k) = |p − q|² > 0. Only those faces
+  // are searched.
   bool inside = true;
   for (const auto& h : poly.halfspaces) {
     if (Dot(h.normal, p) - h.offset > 0.0) inside = false;
@@ -36,6 +39,7 @@ double DistanceToPolytope(const Vec3d& p, const Polytope3d& poly, Vec3d* closest
   for (std::size_t f = 0; f < poly.faces.size(); ++f) {
     const auto& face = poly.faces[f];
     const auto& h = poly.halfspaces[f];
+    if (!(Dot(h.normal, p) - h.offset > 0.0)) continue;
     const double len = std::sqrt(SquaredNorm(h.normal));
     const Vec3d n = h.normal / len;
     // Project on the face plane; inside the ccw polygon iff left of every edge (seen along n).

@@ -5,7 +5,8 @@
 /// polytopes: x ↦ d(x, B) is convex, so its maximum over A is attained at a vertex of A.
 /// d(p, B) is computed by face enumeration: 0 if p satisfies every halfspace of B, else the
 /// minimum over B's polygonal faces of the distance to the face (projection on the plane if it
-/// falls inside the polygon, else the nearest point of its edges).
+/// falls inside the polygon, else the nearest point of its edges). Only the faces whose halfspace p
+/// violates can hold the nearest point, so only those are searched.
 
 #include "polystance/geometry/polytope_3.h"
 

@@ -101,6 +101,7 @@ class OuterPolytope3 {
   std::vector<Point> new_vertices_;
   std::vector<std::vector<std::uint64_t>> new_incidence_;
   std::vector<int> count_;
+  std::vector<std::size_t> beyond_;
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -247,10 +248,13 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
     inc = incidence_[v];
     if (!(slack_[v] < -tol)) inc.push_back(id);  // on the plane
   }
+  // The removed vertices, listed once: the edge search below is O(kept · removed), not O(kept · all).
+  beyond_.clear();
+  for (std::size_t v = 0; v < nv; ++v)
+    if (tol < slack_[v]) beyond_.push_back(v);
   for (std::size_t u = 0; u < nv; ++u) {
     if (!(slack_[u] < -tol)) continue;
-    for (std::size_t w = 0; w < nv; ++w) {
-      if (!(tol < slack_[w])) continue;
+    for (std::size_t w : beyond_) {
       if (SharedCount(incidence_[u], incidence_[w]) < 2) continue;
       // x = u + t (w − u) with t = s_u / (s_u − s_w) ∈ (0, 1): the point of the edge on the plane.
       const T t = slack_[u] / (slack_[u] - slack_[w]);
@@ -356,15 +360,18 @@ Polytope3<T> OuterPolytope3<T>::ToPolytope() const {
   Polytope3<T> out;
   out.vertices = vertices_;
   out.halfspaces = halfspaces_;
-  std::vector<int> on;
-  std::vector<char> used;
-  for (const Halfspace3<T>& h : halfspaces_) {
-    on.clear();
-    for (std::size_t v = 0; v < vertices_.size(); ++v) {
-      if (std::binary_search(incidence_[v].begin(), incidence_[v].end(), h.id)) {
-        on.push_back(static_cast<int>(v));
-      }
+  // The vertices of each facet, ascending, in one pass over the incidences.
+  std::vector<std::vector<int>> on_facet(halfspaces_.size());
+  for (std::size_t v = 0; v < vertices_.size(); ++v) {
+    for (std::uint64_t f : incidence_[v]) {
+      const int k = FindHalfspace(f);
+      if (k >= 0) on_facet[k].push_back(static_cast<int>(v));
     }
+  }
+  std::vector<char> used;
+  for (std::size_t hk = 0; hk < halfspaces_.size(); ++hk) {
+    const Halfspace3<T>& h = halfspaces_[hk];
+    const std::vector<int>& on = on_facet[hk];
     // Chain the face's vertices: consecutive ones share this facet and one more (an edge).
     std::vector<int> face;
     used.assign(on.size(), 0);
