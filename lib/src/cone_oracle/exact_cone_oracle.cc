@@ -1,0 +1,390 @@
+// The exact-cone oracle (spec/cone_oracle.md ECO-001…ECO-006): per vertex of G, Levenberg–Marquardt
+// (Ceres, dense QR) over cone-valued parameters with the Newton–Euler equations as residuals.
+#include "polystance/cone_oracle/exact_cone_oracle.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <ceres/ceres.h>
+
+#include "cone_oracle/cone_parametrization.h"
+
+namespace polystance {
+namespace {
+
+using internal::EncodeForce;
+using internal::LocalForce;
+using internal::PointData;
+
+// A starting point: as Encode, the extra normal force clamped to 10…90 % of a finite fmax − fmin.
+void SetStart(const PointData& p, double extra, double ratio, const Eigen::Vector2d& direction, double* theta) {
+  EncodeForce(p, std::isfinite(p.range) ? std::clamp(extra, 0.1 * p.range, 0.9 * p.range) : extra, ratio, direction,
+              theta);
+}
+
+// The 6 Newton–Euler residuals of one vertex, normalized as the LP (STB-003):
+//   (Σ_i f_i − w)/F  and  (Σ_i (r_i − o)/L × f_i − (c − o)/L × w)/F,
+// with w and c set per query. Evaluate allocates nothing.
+class NewtonEulerCost final : public ceres::CostFunction {
+ public:
+  NewtonEulerCost(const std::vector<PointData>* points, double force_scale)
+      : points_(points), inverse_force_(1.0 / force_scale) {
+    set_num_residuals(6);
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(3 * points->size()));
+  }
+  const Vec3& force_target() const { return force_; }
+  const Vec3& moment_target() const { return moment_; }
+  void SetTarget(const Vec3& required_force, const Vec3& com_arm) {
+    force_ = required_force;
+    moment_ = com_arm.cross(required_force);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const double* theta = parameters[0];
+    const std::size_t count = points_->size();
+    const Eigen::Index columns = static_cast<Eigen::Index>(3 * count);
+    Vec3 force_sum = -force_, moment_sum = -moment_;
+    Mat3 local_jacobian;
+    for (std::size_t i = 0; i < count; ++i) {
+      const PointData& p = (*points_)[i];
+      const bool want = jacobians != nullptr && jacobians[0] != nullptr;
+      const Vec3 f = p.frame * LocalForce(p, theta + 3 * i, want ? &local_jacobian : nullptr);
+      force_sum += f;
+      moment_sum += p.arm.cross(f);
+      if (want) {
+        Eigen::Map<Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>> jac(jacobians[0], 6, columns);
+        for (int k = 0; k < 3; ++k) {
+          const Vec3 df = p.frame * local_jacobian.col(k);
+          jac.block<3, 1>(0, static_cast<Eigen::Index>(3 * i) + k) = inverse_force_ * df;
+          jac.block<3, 1>(3, static_cast<Eigen::Index>(3 * i) + k) = inverse_force_ * p.arm.cross(df);
+        }
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      residuals[k] = inverse_force_ * force_sum[k];
+      residuals[3 + k] = inverse_force_ * moment_sum[k];
+    }
+    return std::isfinite(residuals[0] + residuals[1] + residuals[2] + residuals[3] + residuals[4] + residuals[5]);
+  }
+
+ private:
+  const std::vector<PointData>* points_;
+  double inverse_force_;
+  Vec3 force_ = Vec3::Zero(), moment_ = Vec3::Zero();
+};
+
+}  // namespace
+
+const char* ToString(ExactConeStatus status) {
+  switch (status) {
+    case ExactConeStatus::kFound: return "found";
+    case ExactConeStatus::kNotFound: return "not_found";
+    case ExactConeStatus::kInvalidOptions: return "invalid_options";
+    case ExactConeStatus::kNotRun: return "not_run";
+  }
+  return "unknown";
+}
+
+bool ExactConeOptions::Validate(std::string* why) const {
+  auto fail = [why](const char* text) {
+    if (why != nullptr) *why = text;
+    return false;
+  };
+  if (max_iterations < 1) return fail("options.max_iterations: must be >= 1");
+  if (starts < 1 || starts > kMaxStarts) return fail("options.starts: must be in 1..4");
+  if (escapes < 0) return fail("options.escapes: must be >= 0");
+  if (escape_iterations < 1) return fail("options.escape_iterations: must be >= 1");
+  if (!(residual_tolerance > 0.0) || !std::isfinite(residual_tolerance))
+    return fail("options.residual_tolerance: must be a finite number > 0");
+  if (!(cone_tolerance > 0.0) || !std::isfinite(cone_tolerance))
+    return fail("options.cone_tolerance: must be a finite number > 0");
+  return true;
+}
+
+std::string ExactConeResult::BriefReport() const {
+  std::ostringstream out;
+  out << "exact cones: " << ToString(status) << ", Newton-Euler residual " << check.newton_euler_residual
+      << ", cone violation " << check.cone_violation << ", " << iterations << " iterations, " << time_ms << " ms";
+  return out.str();
+}
+
+// The model, the point data, one Ceres problem over the 3P parameters and the buffers (ECO-006).
+struct ExactConeOracle::Workspace : public ceres::IterationCallback {
+  RobustModel model;
+  ExactConeOptions options;
+  std::vector<PointData> points;
+  double max_required = 0.0;  // max_j ‖w_j‖, CheckWitness's cone scale
+  std::vector<double> parameters;
+  std::vector<Vec3> trial;  // forces of the current parameters
+  std::vector<Vec3> current, previous, extrapolated;  // Escape's iterates, contact frames
+  double lipschitz = 1.0;  // λ_max(A Aᵀ) of the normalized Newton–Euler map
+  NewtonEulerCost cost;
+  ceres::Problem problem;
+  ceres::Solver::Options solver;
+  // The vertex being solved, for the callback.
+  Vec3 com = Vec3::Zero(), required = Vec3::Zero();
+
+  static ceres::Problem::Options ProblemOptions() {
+    ceres::Problem::Options o;
+    o.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    return o;
+  }
+
+  Workspace(RobustModel model_in, const ExactConeOptions& options_in)
+      : model(std::move(model_in)),
+        options(options_in),
+        points(MakePoints(model)),
+        parameters(3 * points.size(), 0.0),
+        trial(points.size(), Vec3::Zero()),
+        current(points.size(), Vec3::Zero()),
+        previous(points.size(), Vec3::Zero()),
+        extrapolated(points.size(), Vec3::Zero()),
+        cost(&points, model.force_scale()),
+        problem(ProblemOptions()) {
+    for (const Vec3& w : model.required_forces()) max_required = std::max(max_required, w.norm());
+    // A f = Σ_i B_i f_i / F with B_i = (I; [arm_i]×): A Aᵀ = Σ_i B_i B_iᵀ / F².
+    Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();
+    for (const PointData& p : points) {
+      Eigen::Matrix<double, 6, 3> b;
+      b.topRows<3>().setIdentity();
+      b.bottomRows<3>() << 0, -p.arm.z(), p.arm.y(), p.arm.z(), 0, -p.arm.x(), -p.arm.y(), p.arm.x(), 0;
+      gram += b * b.transpose();
+    }
+    gram /= model.force_scale() * model.force_scale();
+    if (!points.empty()) lipschitz = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(gram).eigenvalues().maxCoeff();
+    if (!points.empty()) problem.AddResidualBlock(&cost, nullptr, parameters.data());
+    solver.linear_solver_type = ceres::DENSE_QR;
+    solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    solver.num_threads = 1;
+    solver.max_num_iterations = options.max_iterations;
+    // Stop on stagnation only; success is decided by the callback on the STB-005 residual.
+    solver.function_tolerance = 1e-12;
+    solver.gradient_tolerance = 1e-16;
+    solver.parameter_tolerance = 1e-14;
+    solver.logging_type = ceres::SILENT;
+    solver.minimizer_progress_to_stdout = false;
+    solver.update_state_every_iteration = true;
+    solver.callbacks = {this};
+  }
+
+  static std::vector<PointData> MakePoints(const RobustModel& model) {
+    std::vector<PointData> out;
+    for (const ContactPoint& p : model.points()) {
+      PointData d;
+      d.frame = p.frame;
+      d.arm = (p.position - model.origin()) / model.length_scale();
+      d.mu = p.friction;
+      d.fmin = p.bounds.min;
+      d.range = p.bounds.max - p.bounds.min;
+      d.force_unit = model.force_scale();
+      out.push_back(d);
+    }
+    return out;
+  }
+
+  void DecodeForces(std::vector<Vec3>* forces) const {
+    for (std::size_t i = 0; i < points.size(); ++i)
+      (*forces)[i] = points[i].frame * LocalForce(points[i], parameters.data() + 3 * i, nullptr);
+  }
+
+  // STB-005's residual and cone violation of one vertex (CheckWitness restricted to vertex j).
+  ExactConeVertexSolve CheckVertex(const std::vector<Vec3>& forces) const {
+    Vec3 force_sum = Vec3::Zero(), moment_sum = Vec3::Zero();
+    double sf = required.cwiseAbs().maxCoeff(), st = com.norm() * required.norm();
+    ExactConeVertexSolve out;
+    for (std::size_t i = 0; i < forces.size(); ++i) {
+      const Vec3& f = forces[i];
+      const ContactPoint& p = model.points()[i];
+      force_sum += f;
+      moment_sum += p.position.cross(f);
+      sf += f.cwiseAbs().maxCoeff();
+      st += p.position.norm() * f.norm();
+      const Vec3 n = p.normal();
+      const double fn = n.dot(f);
+      const double ft = (f - fn * n).norm();
+      const double violation = std::max(
+          {ft - p.friction * fn, p.bounds.min - fn, std::isfinite(p.bounds.max) ? fn - p.bounds.max : 0.0, 0.0});
+      out.cone_violation = std::max(out.cone_violation, violation / (1.0 + max_required));
+    }
+    const double rf = (force_sum - required).cwiseAbs().maxCoeff() / std::max(sf, 1e-300);
+    const double rt = (moment_sum - com.cross(required)).cwiseAbs().maxCoeff() / std::max(st, 1e-300);
+    out.newton_euler_residual = std::max(rf, rt);
+    out.found = out.newton_euler_residual <= options.residual_tolerance && out.cone_violation <= options.cone_tolerance;
+    return out;
+  }
+
+  // Called by Ceres after every iteration with the parameters updated: stop once the vertex checks.
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    DecodeForces(&trial);
+    return CheckVertex(trial).found ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+
+  // Starting point `k` (ECO-003) for the required force w = `required`; N₀ = ‖w‖/P (F/P when w = 0).
+  void Start(int k) {
+    const double count = static_cast<double>(points.size());
+    const double share = (required.norm() > 0.0 ? required.norm() : model.force_scale()) / count;
+    constexpr double kGoldenAngle = 2.399963229728653;  // π(3 − √5): spreads directions evenly
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const PointData& p = points[i];
+      double* theta = parameters.data() + 3 * i;
+      switch (k) {
+        case 0: SetStart(p, share, 0.0, Eigen::Vector2d::UnitX(), theta); break;
+        case 1: SetStart(p, 4.0 * share, 0.0, Eigen::Vector2d::UnitX(), theta); break;
+        case 2: {
+          // The equal share w/P of the resultant in the point's frame: its normal part (at least
+          // 10 % of N₀) and its tangential direction, at most half the friction limit.
+          const Vec3 local = p.frame.transpose() * required / count;
+          const Eigen::Vector2d tangential = local.head<2>();
+          const double normal = std::max(local.z(), 0.1 * share);
+          const double norm = tangential.norm();
+          const double ratio = p.mu > 0.0 && norm > 0.0 ? std::min(0.5, norm / (p.mu * (p.fmin + normal))) : 0.0;
+          SetStart(p, normal, ratio, norm > 0.0 ? Eigen::Vector2d(tangential / norm) : Eigen::Vector2d::UnitX(), theta);
+          break;
+        }
+        default: {
+          const double angle = kGoldenAngle * static_cast<double>(i);
+          SetStart(p, 0.25 * share, 0.5, Eigen::Vector2d(std::cos(angle), std::sin(angle)), theta);
+          break;
+        }
+      }
+    }
+  }
+
+  // After a run that stalled (ECO-003). The parametrization is singular where a force is 0 (the
+  // tangential derivatives are ∝ N), where N sits on a bound (dN/ds = 0) and on the cone surface
+  // (ρ = π/2, where the map folds), and Levenberg–Marquardt can stall there although the problem
+  // in the forces, min ½‖A f − b‖² over the product of the cones, is convex. So the escape runs
+  // `escape_iterations` accelerated projected-gradient steps (FISTA, step 1/λ_max(AAᵀ)) on the
+  // forces themselves, from the current ones, and re-encodes the result a little inside the cone
+  // (N at least 1e−6 of the way from a bound, tangential fraction ≤ 0.999) for the next run.
+  void Escape(double share) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      current[i] = LocalForce(points[i], parameters.data() + 3 * i, nullptr);
+      previous[i] = current[i];
+    }
+    double momentum = 1.0;
+    for (int iteration = 0; iteration < options.escape_iterations; ++iteration) {
+      const double next_momentum = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * momentum * momentum));
+      const double beta = (momentum - 1.0) / next_momentum;
+      momentum = next_momentum;
+      Vec3 force_residual = -cost.force_target(), moment_residual = -cost.moment_target();
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        extrapolated[i] = current[i] + beta * (current[i] - previous[i]);
+        const Vec3 f = points[i].frame * extrapolated[i];
+        force_residual += f;
+        moment_residual += points[i].arm.cross(f);
+      }
+      force_residual /= model.force_scale();
+      moment_residual /= model.force_scale();
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const Vec3 gradient =
+            points[i].frame.transpose() * (force_residual + moment_residual.cross(points[i].arm)) / model.force_scale();
+        previous[i] = current[i];
+        current[i] = internal::ProjectOntoCone(points[i], extrapolated[i] - gradient / lipschitz);
+      }
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const PointData& p = points[i];
+      const Vec3& f = current[i];
+      const double floor = 1e-6 * (std::isfinite(p.range) ? std::min(share, p.range) : share);
+      double extra = std::max(f.z() - p.fmin, floor);
+      if (std::isfinite(p.range)) extra = std::min(extra, p.range - floor);
+      const Eigen::Vector2d t = f.head<2>();
+      const double ratio = p.mu > 0.0 && f.z() > 0.0 ? std::min(t.norm() / (p.mu * f.z()), 0.999) : 0.0;
+      EncodeForce(p, extra, ratio, t.norm() > 0.0 ? Eigen::Vector2d(t / t.norm()) : Eigen::Vector2d::UnitX(),
+                  parameters.data() + 3 * i);
+    }
+  }
+
+  ExactConeResult Find(const Vec3& c) {
+    if (!c.allFinite()) throw std::invalid_argument("com: must be a finite 3-vector");
+    const auto begin = std::chrono::steady_clock::now();
+    ExactConeResult result;
+    const std::size_t vertices = model.num_vertices();
+    result.forces.forces.assign(vertices, std::vector<Vec3>(points.size(), Vec3::Zero()));
+    result.vertices.resize(vertices);
+    com = c;
+    for (std::size_t j = 0; j < vertices; ++j) {
+      required = model.required_forces()[j];
+      ExactConeVertexSolve& solve = result.vertices[j];
+      std::vector<Vec3>& kept = result.forces.forces[j];
+      if (points.empty()) {  // nothing to solve: balanced iff w_j = 0
+        solve = CheckVertex(kept);
+        continue;
+      }
+      cost.SetTarget(required, (c - model.origin()) / model.length_scale());
+      const double share = (required.norm() > 0.0 ? required.norm() : model.force_scale()) / points.size();
+      double best = std::numeric_limits<double>::infinity();
+      int iterations = 0;
+      for (int k = 0; k < options.starts && !solve.found; ++k) {
+        Start(k);
+        for (int round = 0; round <= options.escapes; ++round) {
+          ceres::Solver::Summary summary;
+          ceres::Solve(solver, &problem, &summary);
+          iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+          DecodeForces(&trial);
+          ExactConeVertexSolve attempt = CheckVertex(trial);
+          attempt.starts_tried = k + 1;
+          if (attempt.found || attempt.newton_euler_residual < best) {
+            best = attempt.newton_euler_residual;
+            std::copy(trial.begin(), trial.end(), kept.begin());
+            solve = attempt;
+          }
+          if (attempt.found || round == options.escapes) break;
+          Escape(share);
+        }
+      }
+      solve.starts_tried = solve.found ? solve.starts_tried : options.starts;
+      solve.iterations = iterations;
+      result.iterations += iterations;
+    }
+    result.check = model.CheckWitness(c, result.forces);
+    const bool found = result.check.newton_euler_residual <= options.residual_tolerance &&
+                       result.check.cone_violation <= options.cone_tolerance;
+    result.status = found ? ExactConeStatus::kFound : ExactConeStatus::kNotFound;
+    if (found) {
+      result.message = "Forces in the exact cones balance every vertex of G.";
+    } else {
+      std::size_t failed = 0;
+      while (failed + 1 < vertices && result.vertices[failed].found) ++failed;
+      std::ostringstream why;
+      why << "No forces found for vertex " << failed << " of G from " << options.starts
+          << " starts (best relative Newton-Euler residual " << result.vertices[failed].newton_euler_residual
+          << "); this does not prove that the CoM is not robust.";
+      result.message = why.str();
+    }
+    result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+    return result;
+  }
+};
+
+ExactConeOracle::ExactConeOracle(RobustModel model, const ExactConeOptions& options) {
+  std::string why;
+  if (!options.Validate(&why)) throw std::invalid_argument(why);
+  workspace_ = std::make_unique<Workspace>(std::move(model), options);
+}
+ExactConeOracle::~ExactConeOracle() = default;
+ExactConeOracle::ExactConeOracle(ExactConeOracle&&) noexcept = default;
+ExactConeOracle& ExactConeOracle::operator=(ExactConeOracle&&) noexcept = default;
+
+const RobustModel& ExactConeOracle::model() const { return workspace_->model; }
+const ExactConeOptions& ExactConeOracle::options() const { return workspace_->options; }
+ExactConeResult ExactConeOracle::Find(const Vec3& com) { return workspace_->Find(com); }
+
+ExactConeResult FindExactConeForces(const RobustModel& model, const Vec3& com, const ExactConeOptions& options) {
+  if (!com.allFinite()) throw std::invalid_argument("com: must be a finite 3-vector");
+  std::string why;
+  if (!options.Validate(&why)) {
+    ExactConeResult result;
+    result.status = ExactConeStatus::kInvalidOptions;
+    result.message = why;
+    return result;
+  }
+  return ExactConeOracle(model, options).Find(com);
+}
+
+}  // namespace polystance

@@ -1,0 +1,1 @@
+polystance_add_test(cone_oracle_test SOURCES exact_cone_oracle_test.cc DEPS polystance::cone_oracle)
