@@ -1,6 +1,7 @@
 // `polystance robust SCENARIO --stance NAME --com X,Y,Z` (DESIGN.md §8, spec/stability.md STB-010):
 // robust or not, the margin, and the evidence — witness forces with their Newton–Euler residual,
-// or an infeasibility certificate with its gap — both recomputed from the scenario data.
+// or an infeasibility certificate with its gap — both recomputed from the scenario data; with
+// `--exact-cones`, also the exact-cone oracle's forces (spec/cone_oracle.md, spec/cli.md).
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "cli_common.h"
+#include "polystance/cone_oracle/exact_cone_oracle.h"
 #include "polystance/stability/robust_lp.h"
 
 namespace polystance::cli {
@@ -18,6 +20,7 @@ struct RobustOptions {
   std::string stance;
   std::string com;
   bool no_margin = false;
+  bool exact_cones = false;
   Format format = Format::kJson;
 };
 
@@ -66,6 +69,8 @@ int RunRobust(const RobustOptions& options) {
   RobustLp lp(RobustModel(*scenario, stance));
   const RobustnessResult result = lp.Check(*com, !options.no_margin);
   const double time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::optional<ExactConeResult> exact;
+  if (options.exact_cones) exact = FindExactConeForces(lp.model(), *com);
 
   // Which contact each unilateral point comes from (MOD-002 order).
   std::vector<std::pair<std::string, int>> origin;
@@ -74,6 +79,20 @@ int RunRobust(const RobustOptions& options) {
     for (int k = 0; k < count; ++k) origin.emplace_back(contact.name(), k);
   }
   const RobustModel& model = lp.model();
+  // Per vertex of G its acceleration and the force on every unilateral point.
+  auto vertex_forces = [&](const RobustWitness& witness) {
+    nlohmann::json vertices = nlohmann::json::array();
+    for (std::size_t j = 0; j < model.num_vertices(); ++j) {
+      nlohmann::json forces = nlohmann::json::array();
+      for (std::size_t i = 0; i < model.num_points(); ++i)
+        forces.push_back({{"contact", origin[i].first},
+                          {"point", origin[i].second},
+                          {"position", ToJson(model.points()[i].position)},
+                          {"force", ToJson(witness.forces[j][i])}});
+      vertices.push_back({{"acceleration", ToJson(model.accelerations()[j])}, {"forces", forces}});
+    }
+    return vertices;
+  };
   nlohmann::json out;
   out["robust"] = result.robust;
   out["stance"] = stance.name;
@@ -89,19 +108,18 @@ int RunRobust(const RobustOptions& options) {
   out["iterations"] = result.iterations;
   out["time_ms"] = time_ms;
   if (result.witness) {
-    nlohmann::json vertices = nlohmann::json::array();
-    for (std::size_t j = 0; j < model.num_vertices(); ++j) {
-      nlohmann::json forces = nlohmann::json::array();
-      for (std::size_t i = 0; i < model.num_points(); ++i)
-        forces.push_back({{"contact", origin[i].first},
-                          {"point", origin[i].second},
-                          {"position", ToJson(model.points()[i].position)},
-                          {"force", ToJson(result.witness->forces[j][i])}});
-      vertices.push_back({{"acceleration", ToJson(model.accelerations()[j])}, {"forces", forces}});
-    }
     out["witness"] = {{"newton_euler_residual", result.witness_check.newton_euler_residual},
                       {"cone_violation", result.witness_check.cone_violation},
-                      {"vertices", vertices}};
+                      {"vertices", vertex_forces(*result.witness)}};
+  }
+  if (exact) {
+    out["exact_cones"] = {{"status", ToString(exact->status)},
+                          {"message", exact->message},
+                          {"newton_euler_residual", exact->check.newton_euler_residual},
+                          {"cone_violation", exact->check.cone_violation},
+                          {"iterations", exact->iterations},
+                          {"time_ms", exact->time_ms},
+                          {"forces", vertex_forces(exact->forces)}};
   }
   if (result.certificate) {
     nlohmann::json multipliers = nlohmann::json::array();
@@ -127,6 +145,7 @@ int RunRobust(const RobustOptions& options) {
       std::cout << "certificate: gap " << result.certificate_check.gap << " (relative "
                 << result.certificate_check.relative_gap << ")\n";
     if (!result.witness && !result.certificate) std::cout << result.message << "\n";
+    if (exact) std::cout << exact->BriefReport() << "\n";
   } else {
     PrintJson(out);
   }
@@ -141,6 +160,8 @@ const bool kRegistered = RegisterCommand(
        app.add_option("--stance", options->stance, "Stance name")->required();
        app.add_option("--com", options->com, "CoM position X,Y,Z [m]")->required();
        app.add_flag("--no-margin", options->no_margin, "Skip the margin LP");
+       app.add_flag("--exact-cones", options->exact_cones,
+                    "Also search forces in the exact (circular) friction cones (Ceres; found is a proof)");
        AddFormatOption(app, options->format);
        return std::function<int()>([options] { return RunRobust(*options); });
      }});
