@@ -227,6 +227,19 @@ void Simplex<Scalar>::CrashBasis() {
 // pivoted takes its place; that column is e_k in the permuted, partially eliminated system (LP-011).
 template <class Scalar>
 bool Simplex<Scalar>::Factorize() {
+  if constexpr (Traits::kExact) {
+    // Exact pivots need only be nonzero, so order for sparsity instead of size: sparse basis
+    // columns first (artificials and slacks, then the block-local columns, the coupling columns
+    // last) and, per column, the Markowitz row below. On block-angular bases (the robust LP: one
+    // block per vertex of G, coupled by c') fill stays inside the blocks and the rationals stay
+    // short. Basis positions are labels only; the eta file restarts here.
+    auto count = [&](Index j) { return j < n_ ? col_start_[j + 1] - col_start_[j] : Index(1); };
+    std::sort(basic_.begin(), basic_.end(), [&](Index a, Index b) {
+      const Index ca = count(a), cb = count(b);
+      return ca < cb || (ca == cb && a < b);
+    });
+    for (Index k = 0; k < m_; ++k) position_[basic_[k]] = k;
+  }
   for (Index k = 0; k < m_; ++k) {
     const Index j = basic_[k];
     if (j < n_) {
@@ -243,11 +256,27 @@ bool Simplex<Scalar>::Factorize() {
   for (Index k = 0; k < m_; ++k) {
     Index p = k;
     Scalar best = Traits::Abs(lu_(k, k));
-    for (Index i = k + 1; i < m_; ++i) {
-      const Scalar v = Traits::Abs(lu_(i, k));
-      if (v > best) {
-        best = v;
-        p = i;
+    if constexpr (Traits::kExact) {
+      // Markowitz: the nonzero of column k whose row has the fewest nonzeros left (least fill).
+      Index fewest = m_ + 1;
+      best = Scalar(0);
+      for (Index i = k; i < m_; ++i) {
+        if (lu_(i, k) == Scalar(0)) continue;
+        Index row_count = 0;
+        for (Index c = k + 1; c < m_ && row_count < fewest; ++c) row_count += lu_(i, c) == Scalar(0) ? 0 : 1;
+        if (row_count < fewest) {
+          fewest = row_count;
+          p = i;
+        }
+      }
+      if (fewest <= m_) best = Traits::Abs(lu_(p, k));
+    } else {
+      for (Index i = k + 1; i < m_; ++i) {
+        const Scalar v = Traits::Abs(lu_(i, k));
+        if (v > best) {
+          best = v;
+          p = i;
+        }
       }
     }
     if (!(best > options_.singular_tolerance * col_scale_[k])) {
@@ -285,11 +314,21 @@ bool Simplex<Scalar>::Factorize() {
       std::swap(perm_[k], perm_[p]);
     }
     const Scalar pivot = lu_(k, k);
-    for (Index i = k + 1; i < m_; ++i) lu_(i, k) /= pivot;
+    for (Index i = k + 1; i < m_; ++i) {
+      if constexpr (Traits::kExact) {
+        if (lu_(i, k) == Scalar(0)) continue;
+      }
+      lu_(i, k) /= pivot;
+    }
     for (Index c = k + 1; c < m_; ++c) {
       const Scalar ukc = lu_(k, c);
       if (ukc == Scalar(0)) continue;
-      for (Index i = k + 1; i < m_; ++i) lu_(i, c) -= lu_(i, k) * ukc;
+      for (Index i = k + 1; i < m_; ++i) {
+        if constexpr (Traits::kExact) {
+          if (lu_(i, k) == Scalar(0)) continue;  // a rational product costs more than this test
+        }
+        lu_(i, c) -= lu_(i, k) * ukc;
+      }
     }
   }
   eta_count_ = 0;
@@ -303,6 +342,30 @@ template <class Scalar>
 void Simplex<Scalar>::Ftran(Vector& v) {
   Vector& w = work_;
   for (Index k = 0; k < m_; ++k) w[k] = v[perm_[k]];
+  if constexpr (Traits::kExact) {
+    // The same solves entry by entry, skipping the zeros of the sparse factors.
+    for (Index k = 0; k < m_; ++k) {
+      if (w[k] == Scalar(0)) continue;
+      for (Index i = k + 1; i < m_; ++i)
+        if (lu_(i, k) != Scalar(0)) w[i] -= w[k] * lu_(i, k);
+    }
+    for (Index k = m_ - 1; k >= 0; --k) {
+      if (w[k] == Scalar(0)) continue;
+      w[k] /= lu_(k, k);
+      for (Index i = 0; i < k; ++i)
+        if (lu_(i, k) != Scalar(0)) w[i] -= w[k] * lu_(i, k);
+    }
+    v = w;
+    for (int e = 0; e < eta_count_; ++e) {
+      const Index r = eta_row_[e];
+      const Scalar t = v[r] / eta_alpha_(r, e);
+      if (t != Scalar(0))
+        for (Index i = 0; i < m_; ++i)
+          if (eta_alpha_(i, e) != Scalar(0)) v[i] -= t * eta_alpha_(i, e);
+      v[r] = t;
+    }
+    return;
+  }
   for (Index k = 0; k < m_; ++k) {
     const Scalar wk = w[k];
     if (wk == Scalar(0)) continue;
@@ -327,6 +390,28 @@ void Simplex<Scalar>::Ftran(Vector& v) {
 // v ← B⁻ᵀ v: the transposed etas in reverse order, then Uᵀ, Lᵀ and Pᵀ.
 template <class Scalar>
 void Simplex<Scalar>::Btran(Vector& v) {
+  if constexpr (Traits::kExact) {
+    // The same solves entry by entry, skipping the zeros of the sparse factors.
+    for (int e = eta_count_ - 1; e >= 0; --e) {
+      const Index r = eta_row_[e];
+      Scalar sum = v[r];
+      for (Index i = 0; i < m_; ++i)
+        if (i != r && eta_alpha_(i, e) != Scalar(0) && v[i] != Scalar(0)) sum -= eta_alpha_(i, e) * v[i];
+      v[r] = sum / eta_alpha_(r, e);
+    }
+    Vector& w = work_;
+    for (Index k = 0; k < m_; ++k) {
+      Scalar sum = v[k];
+      for (Index i = 0; i < k; ++i)
+        if (lu_(i, k) != Scalar(0) && w[i] != Scalar(0)) sum -= lu_(i, k) * w[i];
+      w[k] = sum / lu_(k, k);
+    }
+    for (Index k = m_ - 1; k >= 0; --k)
+      for (Index i = k + 1; i < m_; ++i)
+        if (lu_(i, k) != Scalar(0) && w[i] != Scalar(0)) w[k] -= lu_(i, k) * w[i];
+    for (Index k = 0; k < m_; ++k) v[perm_[k]] = w[k];
+    return;
+  }
   for (int e = eta_count_ - 1; e >= 0; --e) {
     // (Eᵀv)_r = (v_r − Σ_{i≠r} α_i v_i)/α_r, the sum taken as αᵀv − α_r v_r.
     const Index r = eta_row_[e];
@@ -523,7 +608,8 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
       Factorize();
       ComputeBasicValues();
     }
-    if (since_check >= options_.residual_check_interval) {
+    // Exact values have no drift: the residual is 0 by construction, so exact types skip the check.
+    if (!Traits::kExact && since_check >= options_.residual_check_interval) {
       since_check = 0;
       if (BasicResidual() > options_.residual_tolerance) {
         refresh();
@@ -580,7 +666,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
         refresh();
         continue;
       }
-      if (BasicResidual() > options_.residual_tolerance) {
+      if (!Traits::kExact && BasicResidual() > options_.residual_tolerance) {
         status = LpStatus::kNumericalFailure;
         message = "basis residual above residual_tolerance at termination";
         break;
