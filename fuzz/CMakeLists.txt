@@ -22,3 +22,11 @@ foreach(source ${fuzzer_sources})
     set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS fuzz_replay)
   endif()
 endforeach()
+
+# Fuzzers that compare with the exact (GMP rational) geometry include CGAL headers (gmpq_traits.h).
+find_package(CGAL REQUIRED)
+foreach(target hv_fuzzer hv_replay)
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE CGAL::CGAL)
+  endif()
+endforeach()

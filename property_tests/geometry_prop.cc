@@ -194,5 +194,22 @@ RC_GTEST_PROP(GeometryProp, GEO_018_GEO_019_GEO_020_ConeFaceFormCertificates, ()
   }
 }
 
+// GEO-002 regression (fuzz/corpus/hv/regression_sliver_initial_simplex.bin): the point farthest
+// from the base plane p0p1p2 lies within K·τ of the line p0p2, so its tetrahedron has a sliver face;
+// another point, beyond τ and off every base line, must start the hull instead of a kDegenerate.
+RC_GTEST_PROP(GeometryProp, GEO_002_SliverFarthestPointStillStartsAHull, ()) {
+  const Vec3d p0{0, 0, 0}, p1{4, 0, 0}, p2{1, 3, 0};
+  const double tau = 1e-10 * 5.0;  // the bounding box's diagonal is 5 up to ~1e−9
+  const double s = *rc::gen::inRange(20, 81) / 100.0;
+  const double hq = *rc::gen::inRange(40, 71) / 10.0 * tau;  // 4τ … 7τ < Kτ = 8τ
+  const double hw = *rc::gen::inRange(50, 91) / 100.0 * hq;  // ≥ 2τ, below hq
+  const Vec3d q = p0 + s * (p2 - p0) + Vec3d{0, 0, hq};
+  const Vec3d w{2.0 + *rc::gen::inRange(-5, 6) / 10.0, 1.0, hw};
+  ConvexHull3<double> hull;
+  RC_ASSERT(hull.Build({p0, p1, p2, q, w}) == HullStatus::kOk);
+  for (const auto& f : hull.facets())
+    for (const Vec3d& p : {p0, p1, p2, q, w}) RC_ASSERT(hull.SignedDistance(f, p) <= 8 * hull.tolerance());
+}
+
 }  // namespace
 }  // namespace polystance::geometry

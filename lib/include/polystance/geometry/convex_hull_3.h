@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "polystance/geometry/number_traits.h"
@@ -304,11 +305,40 @@ HullStatus ConvexHull3<T>::Build(const std::vector<Point>& points) {
   if (i3 == 0 || !(tol_ * tol_ * nrm_sq < best)) return status_;
 
   // Tetrahedron (a, b, c, d) with d below the ccw plane of (a, b, c).
-  std::array<std::size_t, 4> idx = {0, i1, i2, i3};
-  if (T(0) < signed_best) std::swap(idx[1], idx[2]);
+  const std::array<std::array<int, 3>, 4> tri = {{{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}}};
+  auto simplex = [&](std::size_t k, const T& s) {
+    std::array<std::size_t, 4> id = {0, i1, i2, k};
+    if (T(0) < s) std::swap(id[1], id[2]);
+    return id;
+  };
+  auto no_sliver = [&](const std::array<std::size_t, 4>& id) {
+    Point n;
+    T off;
+    for (const auto& t : tri)
+      if (!MakePlane(points[id[t[0]]], points[id[t[1]]], points[id[t[2]]], &n, &off)) return false;
+    return true;
+  };
+  std::array<std::size_t, 4> idx = simplex(i3, signed_best);
+  if (!no_sliver(idx)) {
+    // Double only (exact planes exist for any non-coplanar four): the farthest point makes a face
+    // with a height ≤ K·τ (it is near the line of two base points); take the farthest point from
+    // the plane, beyond τ, whose tetrahedron has none (GEO-002).
+    std::vector<std::pair<T, std::size_t>> candidates;
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const T sv = Dot(nrm, points[i] - p0);
+      if (tol_ * tol_ * nrm_sq < sv * sv) candidates.push_back({sv, i});
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& a, const auto& b) { return b.first * b.first < a.first * a.first; });
+    bool found = false;
+    for (const auto& [sv, i] : candidates) {
+      idx = simplex(i, sv);
+      if ((found = no_sliver(idx))) break;
+    }
+    if (!found) return status_;
+  }
   // The box (hence τ) stays that of the whole input; later insertions can only grow it.
   for (std::size_t i : idx) AcceptPoint(points[i], static_cast<std::int64_t>(i));
-  const std::array<std::array<int, 3>, 4> tri = {{{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}}};
   for (const auto& t : tri) {
     Facet f;
     f.id = next_id_++;
