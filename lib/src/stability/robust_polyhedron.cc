@@ -14,7 +14,44 @@ const char* ToString(PolyhedronMethod method) {
   return method == PolyhedronMethod::kPrisms ? "prisms" : "projection";
 }
 
+namespace {
+
+// The same polytope scaled by s about its vertex centroid g: v ← g + s(v − g) and
+// nᵀx ≤ b ↦ nᵀx ≤ nᵀg + s(b − nᵀg), so vertices and halfspaces stay consistent.
+void ScaleAboutCentroid(double s, geometry::Polytope3d* p) {
+  if (p->vertices.empty()) return;
+  geometry::Vec3d g{0.0, 0.0, 0.0};
+  for (const auto& v : p->vertices) g = {g.x + v.x, g.y + v.y, g.z + v.z};
+  const double count = static_cast<double>(p->vertices.size());
+  g = {g.x / count, g.y / count, g.z / count};
+  for (auto& v : p->vertices) v = {g.x + s * (v.x - g.x), g.y + s * (v.y - g.y), g.z + s * (v.z - g.z)};
+  for (auto& h : p->halfspaces) {
+    const double at_centroid = h.normal.x * g.x + h.normal.y * g.y + h.normal.z * g.z;
+    h.offset = at_centroid + s * (h.offset - at_centroid);
+  }
+}
+
+// VER-007: inner shrunk by (1 − δ), outer grown by (1 + δ); volumes, gap and Hausdorff recomputed.
+void ApplyCertificationMargin(double delta, RobustPolyhedron* r) {
+  if (delta == 0.0) return;
+  ProjectionResult<double>& p = r->projection;
+  ScaleAboutCentroid(1.0 - delta, &p.inner);
+  ScaleAboutCentroid(1.0 + delta, &p.outer);
+  if (!p.inner.empty()) p.inner_volume = geometry::PolytopeVolume(p.inner);
+  if (!p.outer.empty()) p.outer_volume = geometry::PolytopeVolume(p.outer);
+  if (!p.inner.empty() && !p.outer.empty()) {
+    p.gap_volume = p.outer_volume - p.inner_volume;
+    r->hausdorff = geometry::Hausdorff(p.inner, p.outer).distance;
+  }
+}
+
+}  // namespace
+
 bool RobustPolyhedronOptions::Validate(std::string* why) const {
+  if (!(certification_margin >= 0.0 && certification_margin <= 1e-3)) {
+    if (why) *why = "certification_margin: must be in [0, 1e-3]";
+    return false;
+  }
   if (!projection.Validate(why)) return false;
   std::string lp_why;
   if (!lp.Validate(&lp_why)) {
@@ -47,7 +84,13 @@ RobustPolyhedron ComputeRobustPolyhedron(const Scenario& scenario, std::size_t s
     result.projection.message = why;
     return result;
   }
-  if (options.method == PolyhedronMethod::kPrisms) return ComputePrismPolyhedron(scenario, stance_index, options).polyhedron;
+  if (options.method == PolyhedronMethod::kPrisms) {
+    result = ComputePrismPolyhedron(scenario, stance_index, options).polyhedron;
+    const auto margin_start = std::chrono::steady_clock::now();
+    ApplyCertificationMargin(options.certification_margin, &result);
+    result.time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - margin_start).count();
+    return result;
+  }
   RobustLp lp(RobustModel(scenario, scenario.stances[stance_index]), options.lp);
   // The oracle: h(d) = max dᵀc over the robust set; an infeasible LP means P ∩ box = ∅.
   auto oracle = [&](const geometry::Vec3d& direction) {
@@ -70,8 +113,9 @@ RobustPolyhedron ComputeRobustPolyhedron(const Scenario& scenario, std::size_t s
   const ComBox& box = scenario.com_box;
   result.projection = RecursiveProjection<double>(oracle, geometry::FromEigen<double>(box.min()),
                                                   geometry::FromEigen<double>(box.max()), options.projection);
-  if (!result.projection.inner.empty() && !result.projection.outer.empty())
+  if (options.certification_margin == 0.0 && !result.projection.inner.empty() && !result.projection.outer.empty())
     result.hausdorff = geometry::Hausdorff(result.projection.inner, result.projection.outer).distance;
+  ApplyCertificationMargin(options.certification_margin, &result);
   result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -23,6 +23,12 @@ struct RobustPolyhedronOptions {
   ProjectionOptions projection;       ///< precision ε, iteration cap, measure, tolerances
   Simplex<double>::Options lp;        ///< the support LP's tolerances
   bool warm_start = true;             ///< reuse the previous optimal basis between directions
+  /// Certification margin δ (spec/stability_exact.md VER-007): the reported inner polytope is
+  /// scaled by (1 − δ) about its vertex centroid g (v ← g + (1 − δ)(v − g), offsets alike) and the
+  /// outer by (1 + δ) about its own, so that LP vertices on ∂P up to rounding move strictly inside
+  /// and floating support values rise above the exact ones: the result then passes the exact
+  /// verifier. 0 reports the raw floating polytopes. Must be in [0, 1e−3].
+  double certification_margin = 1e-9;
   bool Validate(std::string* why) const;
 };
 

@@ -1,0 +1,250 @@
+// The exact verifier of robust-polyhedron results and the certification margin of the floating
+// path (spec/stability_exact.md VER-001…VER-009).
+#include "polystance/stability_exact/polyhedron_verifier.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "polystance/stability/robust_lp.h"
+#include "polystance/testing/random_stances.h"
+#include "polystance/testing/scenario_builders.h"
+
+namespace polystance {
+namespace {
+
+using testing::FlatSquare;
+using testing::Sample;
+
+// The analytic flat square of RPH-001 (h = 0.1, μ = 1, a = 0.5) in the box [−0.5, 0.5]² × [0, 1].
+Scenario Flat() { return FlatSquare(0.1, 1.0, 0.5, Vec3(-0.5, -0.5, 0.0), Vec3(0.5, 0.5, 1.0)); }
+
+std::vector<Vec3> InnerVertices(const RobustPolyhedron& r) {
+  std::vector<Vec3> out;
+  for (const auto& v : r.projection.inner.vertices) out.emplace_back(v.x, v.y, v.z);
+  return out;
+}
+
+int CountKind(const PolyhedronVerification& v, VerificationFailureKind kind) {
+  int n = 0;
+  for (const auto& f : v.failures) n += f.kind == kind ? 1 : 0;
+  return n;
+}
+
+TEST(Verifier, VER_001_FloatingResultOfTheFlatSquareIsCertified) {
+  const Scenario s = Flat();
+  const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0);
+  ASSERT_EQ(r.status(), ProjectionStatus::kOk);
+  const PolyhedronVerification v = VerifyRobustPolyhedron(s, 0, r);
+  EXPECT_TRUE(v.certified) << v.BriefReport();
+  EXPECT_TRUE(v.failures.empty());
+  EXPECT_EQ(v.checked_vertices, static_cast<int>(r.projection.inner.vertices.size()));
+  EXPECT_EQ(v.checked_halfspaces, static_cast<int>(r.projection.outer.halfspaces.size()));
+  EXPECT_EQ(v.containment_pairs, v.checked_vertices * v.checked_halfspaces);
+  EXPECT_EQ(v.exact_lps, v.checked_vertices + v.checked_halfspaces - v.box_implied_halfspaces);
+  EXPECT_EQ(v.fast_certified + v.fallbacks, v.exact_lps);
+  EXPECT_GT(v.box_implied_halfspaces, 0);
+  EXPECT_EQ(v.message.rfind("certified:", 0), 0u) << v.message;
+  PolyhedronVerification fresh;
+  EXPECT_FALSE(fresh.certified);
+  EXPECT_EQ(fresh.message, "VerifyPolyhedron was not called.");
+}
+
+TEST(Verifier, VER_002_RobustVerticesCarryExactWitnessForces) {
+  const Scenario s = Flat();
+  const RobustModel model(s, s.stances[0]);
+  const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0);
+  const PolyhedronVerification v = VerifyPolyhedron(model, InnerVertices(r), {});
+  ASSERT_TRUE(v.certified) << v.BriefReport();
+  ASSERT_EQ(v.vertex_evidence.size(), r.projection.inner.vertices.size());
+  for (const VertexEvidence& e : v.vertex_evidence) {
+    ASSERT_EQ(e.forces.size(), model.num_vertices());
+    ASSERT_EQ(e.forces[0].size(), model.num_points());
+    // The exact forces, rounded, satisfy Newton–Euler at the vertex and lie in the cones.
+    EXPECT_TRUE(e.check.ok(1e-12)) << e.check.newton_euler_residual << " " << e.check.cone_violation;
+  }
+  VerifierOptions lean;
+  lean.keep_evidence = false;
+  EXPECT_TRUE(VerifyPolyhedron(model, InnerVertices(r), {}, lean).vertex_evidence.empty());
+}
+
+TEST(Verifier, VER_002_VertexOutsidePOrTheBoxIsNamed) {
+  const Scenario s = Flat();
+  const RobustModel model(s, s.stances[0]);
+  // Above the square at z = 0.9 the tipping margin is |x| ≤ h − 0.9·a/|g| < 0.06: x = 0.3 is out.
+  const std::vector<Vec3> vertices = {Vec3(0, 0, 0.5), Vec3(0.3, 0, 0.9), Vec3(0, 0, 1.5)};
+  ASSERT_EQ(VerifyPolyhedron(model, {vertices[0]}, {}).failures.size(), 0u);
+  const PolyhedronVerification v = VerifyPolyhedron(model, vertices, {});
+  EXPECT_FALSE(v.certified);
+  EXPECT_EQ(CountKind(v, VerificationFailureKind::kVertexNotRobust), 1);  // above the box P goes on: robust
+  EXPECT_EQ(CountKind(v, VerificationFailureKind::kVertexOutsideBox), 1);
+  for (const auto& f : v.failures) {
+    EXPECT_NE(f.vertex, 0);
+    EXPECT_EQ(f.halfspace, -1);
+    EXPECT_GT(f.excess_value, 0.0) << f.detail;
+    EXPECT_NE(f.detail.find("inner vertex " + std::to_string(f.vertex)), std::string::npos) << f.detail;
+  }
+  EXPECT_THROW(VerifyPolyhedron(model, {Vec3(std::nan(""), 0, 0)}, {}), std::invalid_argument);
+}
+
+TEST(Verifier, VER_003_OuterHalfspacesHoldExactlyOrFailWithTheExcess) {
+  const Scenario s = Flat();
+  const RobustModel model(s, s.stances[0]);
+  // h(e_x) is attained at z = 0: max c_x = h = 0.1 (the truncated pyramid's base, RPH-001).
+  RobustLp lp(model);
+  const double hx = lp.Support(Vec3(1, 0, 0)).value;
+  ASSERT_NEAR(hx, 0.1, 1e-9);
+  const std::vector<OuterHalfspace> halfspaces = {
+      {Vec3(1, 0, 0), 0.1 + 1e-9, false},   // valid, by the exact support LP
+      {Vec3(1, 0, 0), 0.1 - 1e-6, false},   // cuts P: invalid by 1e−6
+      {Vec3(0, 0, 1), 1.0, true},           // the box's top face: implied by the box
+      {Vec3(0, 0, -2), 0.0, true},          // −2 c_z ≤ 0: implied by c_z ≥ 0
+      {Vec3(0, 0, 0), 1.0, false}};         // no normal
+  const PolyhedronVerification v = VerifyPolyhedron(model, {}, halfspaces);
+  EXPECT_FALSE(v.certified);
+  EXPECT_EQ(v.box_implied_halfspaces, 2);
+  ASSERT_EQ(CountKind(v, VerificationFailureKind::kHalfspaceInvalid), 1);
+  ASSERT_EQ(CountKind(v, VerificationFailureKind::kInvalidHalfspace), 1);
+  for (const auto& f : v.failures) {
+    if (f.kind != VerificationFailureKind::kHalfspaceInvalid) continue;
+    EXPECT_EQ(f.halfspace, 1);
+    EXPECT_NEAR(f.excess_value, 1e-6, 1e-12);
+  }
+  ASSERT_GE(v.halfspace_evidence.size(), 2u);
+  EXPECT_FALSE(v.halfspace_evidence[0].implied_by_box);
+  EXPECT_NEAR(v.halfspace_evidence[0].support_value, 0.1, 1e-12);
+  EXPECT_EQ(v.halfspace_evidence[0].slack.find('-'), std::string::npos) << v.halfspace_evidence[0].slack;
+}
+
+TEST(Verifier, VER_004_AnInnerVertexOutsideAnOuterHalfspaceIsNamed) {
+  const Scenario s = Flat();
+  const RobustModel model(s, s.stances[0]);
+  const std::vector<Vec3> vertices = {Vec3(0.0, 0.0, 0.5), Vec3(0.01, 0.0, 0.5)};
+  const std::vector<OuterHalfspace> halfspaces = {{Vec3(1, 0, 0), 0.2, false}, {Vec3(1, 0, 0), 0.005, false}};
+  const PolyhedronVerification v = VerifyPolyhedron(model, vertices, halfspaces);
+  EXPECT_EQ(v.containment_pairs, 4);
+  // The second halfspace is invalid for P and violated by vertex 1, by exactly 0.01 − 0.005.
+  ASSERT_EQ(CountKind(v, VerificationFailureKind::kNotContained), 1);
+  for (const auto& f : v.failures)
+    if (f.kind == VerificationFailureKind::kNotContained) {
+      EXPECT_EQ(f.vertex, 1);
+      EXPECT_EQ(f.halfspace, 1);
+      EXPECT_NEAR(f.excess_value, 0.005, 1e-15);
+    }
+}
+
+TEST(Verifier, VER_005_FailureKindsHaveSnakeCaseNamesAndOptionsAreValidated) {
+  EXPECT_STREQ(ToString(VerificationFailureKind::kVertexOutsideBox), "vertex_outside_box");
+  EXPECT_STREQ(ToString(VerificationFailureKind::kVertexNotRobust), "vertex_not_robust");
+  EXPECT_STREQ(ToString(VerificationFailureKind::kHalfspaceInvalid), "halfspace_invalid");
+  EXPECT_STREQ(ToString(VerificationFailureKind::kNotContained), "not_contained");
+  EXPECT_STREQ(ToString(VerificationFailureKind::kNotEmpty), "not_empty");
+  EXPECT_STREQ(ToString(VerificationFailureKind::kInvalidHalfspace), "invalid_halfspace");
+  EXPECT_STREQ(ToString(VerificationFailureKind::kExactSolveFailed), "exact_solve_failed");
+  VerifierOptions bad;
+  bad.exact.max_iterations = -1;
+  std::string why;
+  EXPECT_FALSE(bad.Validate(&why));
+  EXPECT_EQ(why.rfind("exact: max_iterations", 0), 0u) << why;
+  const Scenario s = Flat();
+  const PolyhedronVerification v = VerifyPolyhedron(RobustModel(s, s.stances[0]), {Vec3(0, 0, 0.5)}, {}, bad);
+  EXPECT_FALSE(v.certified);
+  EXPECT_EQ(v.exact_lps, 0);
+  EXPECT_EQ(v.message.rfind("invalid options: exact:", 0), 0u) << v.message;
+  // A cap of 0 exact iterations: a fallback cannot finish and is reported, never trusted.
+  VerifierOptions capped;
+  capped.exact.max_iterations = 0;
+  const PolyhedronVerification c = VerifyPolyhedron(RobustModel(s, s.stances[0]), {Vec3(0.3, 0, 0.9)}, {}, capped);
+  EXPECT_FALSE(c.certified);
+}
+
+TEST(Verifier, VER_006_EmptinessIsCertifiedByAnExactFarkasGap) {
+  // μ = 0 cannot resist a horizontal acceleration: S is empty.
+  const Scenario empty = FlatSquare(0.1, 0.0, 0.5, Vec3(-0.5, -0.5, 0.0), Vec3(0.5, 0.5, 1.0));
+  const RobustPolyhedron r = ComputeRobustPolyhedron(empty, 0);
+  ASSERT_EQ(r.status(), ProjectionStatus::kEmpty);
+  const PolyhedronVerification v = VerifyRobustPolyhedron(empty, 0, r);
+  EXPECT_TRUE(v.certified) << v.BriefReport();
+  EXPECT_FALSE(v.emptiness_gap.empty());
+  EXPECT_EQ(v.emptiness_gap.find('-'), std::string::npos);
+  const Scenario s = Flat();
+  const PolyhedronVerification wrong = VerifyEmptiness(RobustModel(s, s.stances[0]));
+  EXPECT_FALSE(wrong.certified);
+  EXPECT_EQ(CountKind(wrong, VerificationFailureKind::kNotEmpty), 1);
+}
+
+TEST(Verifier, VER_007_CertificationMarginShrinksInnerGrowsOuterConsistently) {
+  const Scenario s = Sample("ridge");
+  RobustPolyhedronOptions raw;
+  raw.certification_margin = 0.0;
+  RobustPolyhedronOptions margin;
+  margin.certification_margin = 1e-6;  // large enough to see beside the rounding
+  const RobustPolyhedron a = ComputeRobustPolyhedron(s, 0, raw);
+  const RobustPolyhedron b = ComputeRobustPolyhedron(s, 0, margin);
+  ASSERT_EQ(a.status(), ProjectionStatus::kOk);
+  ASSERT_EQ(a.projection.inner.vertices.size(), b.projection.inner.vertices.size());
+  geometry::Vec3d g{0, 0, 0};
+  for (const auto& v : a.projection.inner.vertices) g = {g.x + v.x, g.y + v.y, g.z + v.z};
+  const double n = static_cast<double>(a.projection.inner.vertices.size());
+  g = {g.x / n, g.y / n, g.z / n};
+  for (std::size_t i = 0; i < a.projection.inner.vertices.size(); ++i) {
+    const auto& v = a.projection.inner.vertices[i];
+    const auto& w = b.projection.inner.vertices[i];
+    EXPECT_NEAR(w.x, g.x + (1 - 1e-6) * (v.x - g.x), 1e-15);
+    EXPECT_NEAR(w.z, g.z + (1 - 1e-6) * (v.z - g.z), 1e-15);
+    // The MPC's inner halfspaces stay consistent with the shrunk vertices.
+    for (const auto& h : b.projection.inner.halfspaces) EXPECT_LE(geometry::Dot(h.normal, w) - h.offset, 1e-12);
+  }
+  EXPECT_NEAR(b.projection.inner_volume, a.projection.inner_volume * std::pow(1 - 1e-6, 3), 1e-12);
+  EXPECT_NEAR(b.projection.outer_volume, a.projection.outer_volume * std::pow(1 + 1e-6, 3), 1e-12);
+  EXPECT_NEAR(b.projection.gap_volume, b.projection.outer_volume - b.projection.inner_volume, 1e-15);
+  EXPECT_GT(b.hausdorff, a.hausdorff);
+  EXPECT_TRUE(VerifyRobustPolyhedron(s, 0, b).certified);
+  EXPECT_EQ(RobustPolyhedronOptions{}.certification_margin, 1e-9);
+  for (double bad : {-1e-9, 2e-3, std::numeric_limits<double>::quiet_NaN()}) {
+    RobustPolyhedronOptions o;
+    o.certification_margin = bad;
+    std::string why;
+    EXPECT_FALSE(o.Validate(&why)) << bad;
+    EXPECT_EQ(why.rfind("certification_margin:", 0), 0u) << why;
+    EXPECT_EQ(ComputeRobustPolyhedron(s, 0, o).status(), ProjectionStatus::kInvalidOptions);
+  }
+}
+
+TEST(Verifier, VER_008_AStatusThatClaimsNothingIsNotCertified) {
+  const Scenario s = Flat();
+  const RobustModel model(s, s.stances[0]);
+  for (ProjectionStatus status :
+       {ProjectionStatus::kNumericalFailure, ProjectionStatus::kInvalidOptions, ProjectionStatus::kNotRun}) {
+    const PolyhedronVerification v = VerifyClaim(model, status, {}, {});
+    EXPECT_FALSE(v.certified);
+    EXPECT_EQ(v.message.rfind("nothing to verify", 0), 0u) << v.message;
+  }
+  EXPECT_TRUE(VerifyClaim(model, ProjectionStatus::kIterationLimit, {Vec3(0, 0, 0.5)}, {}).certified);
+}
+
+// The done-when check at CI size: every floating polyhedron of a sample stance set and of a few
+// random contact sets, both methods, is certified (bench/verifier_bench.cc runs the full sweep).
+TEST(Verifier, VER_009_FloatingPolyhedraOfSamplesAndRandomSetsAreCertified) {
+  const Scenario ridge = Sample("ridge");
+  for (std::size_t i = 0; i < ridge.stances.size(); ++i)
+    for (PolyhedronMethod method : {PolyhedronMethod::kProjection, PolyhedronMethod::kPrisms}) {
+      RobustPolyhedronOptions o;
+      o.method = method;
+      const RobustPolyhedron r = ComputeRobustPolyhedron(ridge, i, o);
+      const PolyhedronVerification v = VerifyRobustPolyhedron(ridge, i, r);
+      EXPECT_TRUE(v.certified) << ridge.stances[i].name << " " << ToString(method) << ": " << v.BriefReport();
+    }
+  for (const Scenario& s : testing::RandomStanceScenarios(20261215, 2)) {
+    RobustPolyhedronOptions o;
+    o.method = PolyhedronMethod::kPrisms;
+    const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, o);
+    const PolyhedronVerification v = VerifyRobustPolyhedron(s, 0, r);
+    EXPECT_TRUE(v.certified) << ToString(r.status()) << ": " << v.BriefReport();
+  }
+}
+
+}  // namespace
+}  // namespace polystance
