@@ -231,6 +231,7 @@ TEST(ExactConeOracle, ECO_002_NotFoundIsNotAProofOfNonRobustness) {
   starved.max_iterations = 1;
   starved.starts = 1;
   starved.escapes = 0;
+  starved.centering_iterations = 0;
   const ExactConeResult poor = FindExactConeForces(model, c, starved);
   EXPECT_EQ(poor.status, ExactConeStatus::kNotFound);
   EXPECT_LE(poor.iterations, 4);  // one per vertex
@@ -333,6 +334,7 @@ TEST(ExactConeOracle, ECO_006_BadInputNamesTheField) {
   add("options.starts", [](ExactConeOptions& o) { o.starts = 0; });
   add("options.starts", [](ExactConeOptions& o) { o.starts = ExactConeOptions::kMaxStarts + 1; });
   add("options.escapes", [](ExactConeOptions& o) { o.escapes = -1; });
+  add("options.centering_iterations", [](ExactConeOptions& o) { o.centering_iterations = -1; });
   add("options.escape_iterations", [](ExactConeOptions& o) { o.escape_iterations = 0; });
   add("options.residual_tolerance", [](ExactConeOptions& o) { o.residual_tolerance = 0.0; });
   add("options.residual_tolerance", [nan](ExactConeOptions& o) { o.residual_tolerance = nan; });

@@ -96,6 +96,7 @@ bool ExactConeOptions::Validate(std::string* why) const {
   };
   if (max_iterations < 1) return fail("options.max_iterations: must be >= 1");
   if (starts < 1 || starts > kMaxStarts) return fail("options.starts: must be in 1..4");
+  if (centering_iterations < 0) return fail("options.centering_iterations: must be >= 0");
   if (escapes < 0) return fail("options.escapes: must be >= 0");
   if (escape_iterations < 1) return fail("options.escape_iterations: must be >= 1");
   if (!(residual_tolerance > 0.0) || !std::isfinite(residual_tolerance))
@@ -122,6 +123,8 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
   std::vector<Vec3> trial;  // forces of the current parameters
   std::vector<Vec3> current, previous, extrapolated;  // Escape's iterates, contact frames
   double lipschitz = 1.0;  // λ_max(A Aᵀ) of the normalized Newton–Euler map
+  std::vector<Eigen::Matrix<double, 6, 3>> local_maps;  // A_i = (R_i; [arm_i]× R_i)/F, μ = 0: tangential columns 0
+  std::vector<Vec3> step;                               // Center's Newton step per point
   NewtonEulerCost cost;
   ceres::Problem problem;
   ceres::Solver::Options solver;
@@ -143,6 +146,7 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
         current(points.size(), Vec3::Zero()),
         previous(points.size(), Vec3::Zero()),
         extrapolated(points.size(), Vec3::Zero()),
+        step(points.size(), Vec3::Zero()),
         cost(&points, model.force_scale()),
         problem(ProblemOptions()) {
     for (const Vec3& w : model.required_forces()) max_required = std::max(max_required, w.norm());
@@ -155,6 +159,14 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
       gram += b * b.transpose();
     }
     gram /= model.force_scale() * model.force_scale();
+    for (const PointData& p : points) {
+      Eigen::Matrix<double, 6, 3> a;
+      a.topRows<3>() = p.frame;
+      for (int k = 0; k < 3; ++k) a.block<3, 1>(3, k) = p.arm.cross(Vec3(p.frame.col(k)));
+      a /= model.force_scale();
+      if (!(p.mu > 0.0)) a.leftCols<2>().setZero();
+      local_maps.push_back(a);
+    }
     if (!points.empty()) lipschitz = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(gram).eigenvalues().maxCoeff();
     if (!points.empty()) problem.AddResidualBlock(&cost, nullptr, parameters.data());
     solver.linear_solver_type = ceres::DENSE_QR;
@@ -254,6 +266,111 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
     }
   }
 
+  // The barrier φ_i of point i at local force x (ECO-003): −log(μ²N² − ‖t‖²) − log(N − fmin)
+  // [− log(fmax − N)] + γ‖x‖²/2, γ = 1e−3/F² (keeps the centre finite when internal forces are
+  // unbounded); μ = 0 keeps only the normal terms. False outside the open cone.
+  bool Barrier(const PointData& p, const Vec3& x, Vec3* gradient, Mat3* hessian) const {
+    const double n = x.z();
+    const double gamma = 1e-3 / (model.force_scale() * model.force_scale());
+    if (!(n > p.fmin) || !(n > 0.0)) return false;
+    if (std::isfinite(p.range) && !(n < p.fmin + p.range)) return false;
+    gradient->setZero();
+    hessian->setZero();
+    const double below = n - p.fmin;
+    gradient->z() -= 1.0 / below;
+    (*hessian)(2, 2) += 1.0 / (below * below);
+    if (std::isfinite(p.range)) {
+      const double above = p.fmin + p.range - n;
+      gradient->z() += 1.0 / above;
+      (*hessian)(2, 2) += 1.0 / (above * above);
+    }
+    if (p.mu > 0.0) {
+      const double q = p.mu * p.mu * n * n - x.head<2>().squaredNorm();
+      if (!(q > 0.0)) return false;
+      const Vec3 dq(-2.0 * x.x(), -2.0 * x.y(), 2.0 * p.mu * p.mu * n);
+      *gradient -= dq / q;
+      *hessian += dq * dq.transpose() / (q * q);
+      (*hessian)(0, 0) += 2.0 / q;
+      (*hessian)(1, 1) += 2.0 / q;
+      (*hessian)(2, 2) -= 2.0 * p.mu * p.mu / q;
+      *gradient += gamma * x;
+      *hessian += gamma * Mat3::Identity();
+    } else {
+      // t = 0 fixed: unit curvature and no gradient there, and A_i ignores it.
+      gradient->z() += gamma * n;
+      (*hessian)(2, 2) += gamma;
+      (*hessian)(0, 0) = 1.0;
+      (*hessian)(1, 1) = 1.0;
+    }
+    return true;
+  }
+
+  // A x − b for the iterate `x` (per point, contact frames); false when x leaves the open cones.
+  bool CenteringPrimal(const std::vector<Vec3>& x, Eigen::Matrix<double, 6, 1>* primal) const {
+    Eigen::Matrix<double, 6, 1> r;
+    r << -cost.force_target(), -cost.moment_target();
+    r /= model.force_scale();
+    Vec3 g;
+    Mat3 h;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (!Barrier(points[i], x[i], &g, &h)) return false;
+      r += local_maps[i] * x[i];
+    }
+    *primal = r;
+    return true;
+  }
+
+  // Strictly feasible forces by the infeasible-start Newton method on the barrier with A x = b
+  // (Boyd & Vandenberghe §10.3): from the current parameters' forces, which lie inside the cones
+  // (every start does), each step solves the 6×6 Schur system (Σ A_i H_i⁻¹ A_iᵀ) w =
+  // r_p − Σ A_i H_i⁻¹ g_i and takes Δx_i = −H_i⁻¹ (g_i + A_iᵀ w): A Δx = −r_p, so a step of size s
+  // scales the residual A x − b by (1 − s) exactly; s is halved from 1 until the iterate stays inside
+  // the open cones. It stops when the residual is at rounding level or after `centering_iterations`
+  // steps; the forces
+  // are then re-encoded for the Levenberg–Marquardt run.
+  void Center() {
+    for (std::size_t i = 0; i < points.size(); ++i) current[i] = LocalForce(points[i], parameters.data() + 3 * i, nullptr);
+    Eigen::Matrix<double, 6, 1> primal;
+    if (!CenteringPrimal(current, &primal)) return;
+    const double target = 1e-15 * (1.0 + (cost.force_target().norm() + cost.moment_target().norm()) / model.force_scale());
+    Vec3 g;
+    Mat3 h;
+    for (int iteration = 0; iteration < options.centering_iterations && primal.lpNorm<Eigen::Infinity>() > target;
+         ++iteration) {
+      Eigen::Matrix<double, 6, 6> schur = Eigen::Matrix<double, 6, 6>::Zero();
+      Eigen::Matrix<double, 6, 1> rhs = primal;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        Barrier(points[i], current[i], &g, &h);
+        const Mat3 h_inverse = h.inverse();
+        schur += local_maps[i] * h_inverse * local_maps[i].transpose();
+        rhs -= local_maps[i] * (h_inverse * g);
+      }
+      schur.diagonal().array() += 1e-14 * std::max(1.0, schur.diagonal().maxCoeff());
+      const Eigen::Matrix<double, 6, 1> w = schur.ldlt().solve(rhs);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        Barrier(points[i], current[i], &g, &h);
+        step[i] = -h.inverse() * (g + local_maps[i].transpose() * w);
+        if (!(points[i].mu > 0.0)) step[i].head<2>().setZero();
+      }
+      double size = 1.0;
+      Eigen::Matrix<double, 6, 1> trial_primal;
+      for (; size > 1e-12; size *= 0.5) {
+        for (std::size_t i = 0; i < points.size(); ++i) previous[i] = current[i] + size * step[i];
+        if (CenteringPrimal(previous, &trial_primal)) break;
+      }
+      if (!(size > 1e-12)) break;
+      std::swap(current, previous);
+      primal = trial_primal;
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const PointData& p = points[i];
+      const Eigen::Vector2d t = current[i].head<2>();
+      const double ratio = p.mu > 0.0 ? t.norm() / (p.mu * current[i].z()) : 0.0;
+      EncodeForce(p, current[i].z() - p.fmin, ratio, t.norm() > 0.0 ? Eigen::Vector2d(t / t.norm()) : Eigen::Vector2d::UnitX(),
+                  parameters.data() + 3 * i);
+    }
+  }
+
   // After a run that stalled (ECO-003). The parametrization is singular where a force is 0 (the
   // tangential derivatives are ∝ N), where N sits on a bound (dN/ds = 0) and on the cone surface
   // (ρ = π/2, where the map folds), and Levenberg–Marquardt can stall there although the problem
@@ -322,6 +439,7 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
       int iterations = 0;
       for (int k = 0; k < options.starts && !solve.found; ++k) {
         Start(k);
+        Center();
         for (int round = 0; round <= options.escapes; ++round) {
           ceres::Solver::Summary summary;
           ceres::Solve(solver, &problem, &summary);

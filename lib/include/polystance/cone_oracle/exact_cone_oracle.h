@@ -28,9 +28,12 @@ struct ExactConeOptions {
   /// Number of deterministic starting points available (ECO-003).
   static constexpr int kMaxStarts = 4;
   /// Levenberg–Marquardt iterations per start (Ceres max_num_iterations).
-  int max_iterations = 100;
+  int max_iterations = 400;
   /// Starting points tried per vertex of G before giving up, 1..kMaxStarts, in ECO-003's order.
   int starts = kMaxStarts;
+  /// Infeasible-start Newton steps on the cones' log-barrier with the Newton–Euler equations,
+  /// from each start, before its Levenberg–Marquardt run (0: none) (ECO-003).
+  int centering_iterations = 100;
   /// Per start, escapes from a stalled run (projected-gradient steps on the forces, then another
   /// Levenberg–Marquardt run) (ECO-003).
   int escapes = 3;
