@@ -8,6 +8,7 @@
 #include <queue>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "polystance/geometry/hausdorff.h"
 #include "polystance/geometry/outer_polytope_3.h"
@@ -28,6 +29,7 @@ struct Node {
   int next = -1;
   bool edge_final = false;
   int version = 0;  // bumped when the edge to `next` is split, to drop stale heap entries
+  LpBasis basis;    // the optimal basis of this point's query: the warm start of its edges' queries
 };
 
 struct Shadow {
@@ -142,6 +144,7 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
   // One support query of shadow s along the unit 2D direction n.
   auto query = [&](Shadow& s, const Vec2& n, Node* node) -> bool {
     const auto t0 = std::chrono::steady_clock::now();
+    if (!options.warm_start) s.lp->ResetSupportBasis();
     const SupportResult answer = s.lp->Support(Lift(s.info, n));
     support_ms += internal::Milliseconds(std::chrono::steady_clock::now() - t0);
     ++pr.support_queries;
@@ -160,6 +163,7 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
       return false;
     }
     node->point = Vec2(s.info.e1.dot(answer.point), s.info.e2.dot(answer.point));
+    node->basis = s.lp->last_support_summary().basis;
     node->direction = n;
     node->value = answer.value;
     return true;
@@ -198,6 +202,9 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     s.extent = (box.max() - box.min()).cwiseProduct(s.info.axis.cwiseAbs()).sum();
     s.nodes.resize(3);
     for (int k = 0; k < 3; ++k) s.nodes[k].next = (k + 1) % 3;
+    // The LPs of all vertices have the same columns and bounds: start from the previous one's basis.
+    if (options.warm_start && j > 0 && !shadows[j - 1].nodes.empty())
+      s.lp->SetSupportBasis(shadows[j - 1].nodes[0].basis);
     for (int k = 0; k < 3 && !empty && !failed; ++k) {
       const double theta = M_PI / 2 + 2 * M_PI * k / 3;
       query(s, Vec2(std::cos(theta), std::sin(theta)), &s.nodes[k]);
@@ -271,6 +278,10 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     const int a = e.node, b = s.nodes[a].next;
     s.info.area_gap -= e.bound / s.extent;
     const Vec2 n = ChordNormal(s.nodes[a], s.nodes[b]);
+    // Warm start from the end point whose direction is nearer n: its basis is a few pivots away.
+    if (options.warm_start)
+      s.lp->SetSupportBasis(s.nodes[a].direction.dot(n) >= s.nodes[b].direction.dot(n) ? s.nodes[a].basis
+                                                                                        : s.nodes[b].basis);
     Node fresh;
     ++pr.iterations;
     if (!query(s, n, &fresh)) break;
@@ -283,7 +294,7 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     fresh.next = b;
     inner_current = false;
     cut_outer(s, fresh.direction, fresh.value);
-    s.nodes.push_back(fresh);
+    s.nodes.push_back(std::move(fresh));
     const int c = static_cast<int>(s.nodes.size()) - 1;
     s.nodes[a].next = c;
     ++s.nodes[a].version;

@@ -129,9 +129,9 @@ RobustLp::RobustLp(RobustModel model, const Simplex<double>::Options& options)
 SupportResult RobustLp::Support(const Vec3& direction) {
   CheckVector(direction, "direction");
   if (!(direction.cwiseAbs().maxCoeff() > 0.0)) throw std::invalid_argument("direction: must be non-zero");
-  Eigen::VectorXd objective = Eigen::VectorXd::Zero(support_.problem().cols());
-  objective.head<3>() = -direction / direction.cwiseAbs().maxCoeff();
-  support_.SetObjective(objective);
+  if (objective_.size() != support_.problem().cols()) objective_ = Eigen::VectorXd::Zero(support_.problem().cols());
+  objective_.head<3>() = -direction / direction.cwiseAbs().maxCoeff();
+  support_.SetObjective(objective_);
   SupportResult out;
   out.status = SolveWithStallFallback(support_, options_, &support_summary_);
   out.iterations = support_summary_.iterations;

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "polystance/geometry/number_traits.h"
@@ -85,6 +86,12 @@ class OuterPolytope3 {
   Polytope3<T> ToPolytope() const;
 
  private:
+  static std::uint64_t MaskOf(std::uint64_t id) { return std::uint64_t{1} << (id & 63u); }
+  static std::uint64_t MaskOf(const std::vector<std::uint64_t>& inc) {
+    std::uint64_t m = 0;
+    for (std::uint64_t f : inc) m |= MaskOf(f);
+    return m;
+  }
   static int SharedCount(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b);
 
   OuterOptions options_;
@@ -92,6 +99,7 @@ class OuterPolytope3 {
   T tol_{0};
   std::vector<Point> vertices_;
   std::vector<std::vector<std::uint64_t>> incidence_;
+  std::vector<std::uint64_t> mask_;  // per vertex, bit (id mod 64) of each facet through it
   std::vector<Halfspace3<T>> halfspaces_;
   std::vector<int> index_of_id_;  // id → index in halfspaces_ or −1: FindHalfspace in O(1)
   std::uint64_t next_id_ = 0;
@@ -101,7 +109,9 @@ class OuterPolytope3 {
   std::vector<Point> new_vertices_;
   std::vector<std::vector<std::uint64_t>> new_incidence_;
   std::vector<int> count_;
-  std::vector<std::size_t> beyond_;
+  std::vector<std::size_t> beyond_;          // removed vertices of the current cut
+  std::vector<int> vertex_count_;            // id → number of vertices on that facet
+  std::vector<std::uint64_t> touched_, dropped_;
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -151,6 +161,8 @@ OuterPolytope3<T>::OuterPolytope3(const Point& box_min, const Point& box_max,
     vertices_.push_back(v);
     incidence_.push_back(inc);  // ascending: axis-major ids
   }
+  vertex_count_.assign(6, 4);
+  for (const auto& inc : incidence_) mask_.push_back(MaskOf(inc));
 }
 
 template <class T>
@@ -214,6 +226,7 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
     if (n_in == 0) {
       vertices_.clear();
       incidence_.clear();
+      mask_.clear();
       halfspaces_.clear();
       IndexHalfspaces();
       return result;
@@ -232,56 +245,53 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
     tol = T(0);
   }
   const std::uint64_t id = next_id_++;
-  new_vertices_.clear();
-  // Keep the incidence vectors' storage across cuts: only grow the pool.
-  std::size_t used = 0;
-  auto next_incidence = [&]() -> std::vector<std::uint64_t>& {
-    if (used == new_incidence_.size()) new_incidence_.emplace_back();
-    std::vector<std::uint64_t>& inc = new_incidence_[used++];
-    inc.clear();
-    return inc;
-  };
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (tol < slack_[v]) continue;
-    new_vertices_.push_back(vertices_[v]);
-    std::vector<std::uint64_t>& inc = next_incidence();
-    inc = incidence_[v];
-    if (!(slack_[v] < -tol)) inc.push_back(id);  // on the plane
-  }
-  // The removed vertices, listed once: the edge search below is O(kept · removed), not O(kept · all).
+  // The removed vertices, listed once. A kept vertex whose facet filter (mask_) meets none of a
+  // removed vertex's shares no facet with it, so the edge search below is O(kept · removed) cheap
+  // tests, and only the survivors merge their incidence lists.
   beyond_.clear();
   for (std::size_t v = 0; v < nv; ++v)
     if (tol < slack_[v]) beyond_.push_back(v);
+  // New vertices, one on each edge from a kept vertex u (strictly inside) to a removed one w.
+  // Keep the incidence vectors' storage across cuts: only grow the pool.
+  new_vertices_.clear();
+  std::size_t added = 0;
   for (std::size_t u = 0; u < nv; ++u) {
     if (!(slack_[u] < -tol)) continue;
+    const std::uint64_t mu = mask_[u];
     for (std::size_t w : beyond_) {
+      if ((mu & mask_[w]) == 0) continue;
       if (SharedCount(incidence_[u], incidence_[w]) < 2) continue;
       // x = u + t (w − u) with t = s_u / (s_u − s_w) ∈ (0, 1): the point of the edge on the plane.
       const T t = slack_[u] / (slack_[u] - slack_[w]);
       new_vertices_.push_back(vertices_[u] + t * (vertices_[w] - vertices_[u]));
-      std::vector<std::uint64_t>& inc = next_incidence();
+      if (added == new_incidence_.size()) new_incidence_.emplace_back();
+      std::vector<std::uint64_t>& inc = new_incidence_[added++];
+      inc.clear();
       std::set_intersection(incidence_[u].begin(), incidence_[u].end(), incidence_[w].begin(),
                             incidence_[w].end(), std::back_inserter(inc));
       inc.push_back(id);
-      ++result.vertices_added;
     }
   }
   // Two distinct planes meet a convex face in at most 2 points, so no old facet may carry ≥ 3
-  // vertices of the new face. With rounding it can (the cut nearly coincides with a facet over a
-  // region): the adjacency rule would break, so refuse the cut and keep the (still outer) polytope.
+  // vertices of the new face (the kept vertices on the plane and the new ones). With rounding it
+  // can (the cut nearly coincides with a facet over a region): the adjacency rule would break, so
+  // refuse the cut and keep the (still outer) polytope.
   count_.assign(halfspaces_.size(), 0);
-  for (std::size_t v = 0; v < used; ++v) {
-    const std::vector<std::uint64_t>& inc = new_incidence_[v];
-    if (inc.empty() || inc.back() != id) continue;
-    for (std::size_t k = 0; k + 1 < inc.size(); ++k) {
-      if (++count_[FindHalfspace(inc[k])] >= 3) {
-        result.status = CutStatus::kNumericalFailure;
-        result.vertices_added = 0;
-        return result;
-      }
-    }
+  auto crowded = [&](const std::vector<std::uint64_t>& inc, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k)
+      if (++count_[FindHalfspace(inc[k])] >= 3) return true;
+    return false;
+  };
+  bool refused = false;
+  for (std::size_t v = 0; v < nv && !refused; ++v)
+    if (!(tol < slack_[v]) && !(slack_[v] < -tol)) refused = crowded(incidence_[v], incidence_[v].size());
+  for (std::size_t k = 0; k < added && !refused; ++k) refused = crowded(new_incidence_[k], new_incidence_[k].size() - 1);
+  if (refused) {
+    result.status = CutStatus::kNumericalFailure;
+    return result;
   }
   result.vertices_removed = n_out;
+  result.vertices_added = static_cast<int>(added);
   Halfspace3<T> h;
   h.normal = normal;
   h.offset = offset;
@@ -291,34 +301,63 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   halfspaces_.push_back(h);
   index_of_id_.resize(next_id_, -1);
   index_of_id_[id] = static_cast<int>(halfspaces_.size()) - 1;
-  vertices_.swap(new_vertices_);
-  incidence_.resize(used);
-  for (std::size_t v = 0; v < used; ++v) incidence_[v].swap(new_incidence_[v]);
-  // Drop the halfspaces that no longer carry a 2D face (fewer than 3 vertices).
-  count_.assign(halfspaces_.size(), 0);
-  for (const auto& inc : incidence_) {
-    for (std::uint64_t f : inc) ++count_[FindHalfspace(f)];
+  vertex_count_.resize(next_id_, 0);
+  // Compact the kept vertices in place (their order is kept), then append the new ones. Only the
+  // facets of removed vertices lose vertices: they are the candidates for dropping below.
+  touched_.clear();
+  for (std::size_t w : beyond_)
+    for (std::uint64_t f : incidence_[w]) {
+      --vertex_count_[f];
+      touched_.push_back(f);
+    }
+  touched_.push_back(id);
+  std::size_t kept = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (tol < slack_[v]) continue;
+    if (kept != v) {
+      vertices_[kept] = vertices_[v];
+      incidence_[kept].swap(incidence_[v]);
+      mask_[kept] = mask_[v];
+    }
+    if (!(slack_[v] < -tol)) {  // on the plane
+      incidence_[kept].push_back(id);
+      mask_[kept] |= MaskOf(id);
+      ++vertex_count_[id];
+    }
+    ++kept;
   }
-  bool any_dropped = false;
-  for (int c : count_) any_dropped |= c < 3;
-  if (any_dropped) {
-    std::vector<std::uint64_t> dropped;
+  vertices_.resize(kept);
+  mask_.resize(kept);
+  if (incidence_.size() < kept + added) incidence_.resize(kept + added);
+  for (std::size_t k = 0; k < added; ++k) {
+    vertices_.push_back(new_vertices_[k]);
+    incidence_[kept + k].swap(new_incidence_[k]);
+    mask_.push_back(MaskOf(incidence_[kept + k]));
+    for (std::uint64_t f : incidence_[kept + k]) ++vertex_count_[f];
+  }
+  incidence_.resize(kept + added);
+  // Drop the halfspaces that no longer carry a 2D face (fewer than 3 vertices): every facet had
+  // ≥ 3 before the cut, so only a facet of a removed vertex, or the new one, can fall below.
+  dropped_.clear();
+  for (std::uint64_t f : touched_)
+    if (vertex_count_[f] < 3) dropped_.push_back(f);
+  if (!dropped_.empty()) {
+    std::sort(dropped_.begin(), dropped_.end());
+    dropped_.erase(std::unique(dropped_.begin(), dropped_.end()), dropped_.end());
     std::size_t w = 0;
     for (std::size_t k = 0; k < halfspaces_.size(); ++k) {
-      if (count_[k] < 3) {
-        dropped.push_back(halfspaces_[k].id);
-      } else {
-        halfspaces_[w++] = halfspaces_[k];
-      }
+      if (!std::binary_search(dropped_.begin(), dropped_.end(), halfspaces_[k].id)) halfspaces_[w++] = halfspaces_[k];
     }
     halfspaces_.resize(w);
     IndexHalfspaces();
-    for (auto& inc : incidence_) {
+    for (std::size_t v = 0; v < incidence_.size(); ++v) {
+      auto& inc = incidence_[v];
       inc.erase(std::remove_if(inc.begin(), inc.end(),
                                [&](std::uint64_t f) {
-                                 return std::binary_search(dropped.begin(), dropped.end(), f);
+                                 return std::binary_search(dropped_.begin(), dropped_.end(), f);
                                }),
                 inc.end());
+      mask_[v] = MaskOf(inc);
     }
   }
   result.status = CutStatus::kCut;
@@ -369,10 +408,30 @@ Polytope3<T> OuterPolytope3<T>::ToPolytope() const {
     }
   }
   std::vector<char> used;
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed;
+  std::vector<std::pair<std::size_t, std::size_t>> adjacent;
   for (std::size_t hk = 0; hk < halfspaces_.size(); ++hk) {
     const Halfspace3<T>& h = halfspaces_[hk];
     const std::vector<int>& on = on_facet[hk];
-    // Chain the face's vertices: consecutive ones share this facet and one more (an edge).
+    // Chain the face's vertices: consecutive ones share this facet and one more (an edge); the
+    // walk takes the first unused neighbour. A large face finds the neighbours of each position
+    // (ascending) from the pairs (other facet, position) sorted by facet, not by O(k²) merges.
+    const bool large = on.size() > 16;
+    keyed.clear();
+    for (std::size_t k = 0; large && k < on.size(); ++k)
+      for (std::uint64_t f : incidence_[on[k]])
+        if (f != h.id) keyed.push_back({f, k});
+    std::sort(keyed.begin(), keyed.end());
+    adjacent.clear();
+    for (std::size_t a = 0; a < keyed.size();) {
+      std::size_t b = a;
+      while (b < keyed.size() && keyed[b].first == keyed[a].first) ++b;
+      for (std::size_t i = a; i < b; ++i)
+        for (std::size_t j = a; j < b; ++j)
+          if (i != j) adjacent.push_back({keyed[i].second, keyed[j].second});
+      a = b;
+    }
+    std::sort(adjacent.begin(), adjacent.end());
     std::vector<int> face;
     used.assign(on.size(), 0);
     std::size_t cur = 0;
@@ -380,10 +439,20 @@ Polytope3<T> OuterPolytope3<T>::ToPolytope() const {
     face.push_back(on[0]);
     for (std::size_t step = 1; step < on.size(); ++step) {
       std::size_t next = on.size();
-      for (std::size_t k = 0; k < on.size(); ++k) {
-        if (!used[k] && SharedCount(incidence_[on[cur]], incidence_[on[k]]) >= 2) {
-          next = k;
-          break;
+      if (large) {
+        auto it = std::lower_bound(adjacent.begin(), adjacent.end(), std::pair<std::size_t, std::size_t>{cur, 0});
+        for (; it != adjacent.end() && it->first == cur; ++it) {
+          if (!used[it->second]) {
+            next = it->second;
+            break;
+          }
+        }
+      } else {
+        for (std::size_t k = 0; k < on.size(); ++k) {
+          if (!used[k] && SharedCount(incidence_[on[cur]], incidence_[on[k]]) >= 2) {
+            next = k;
+            break;
+          }
         }
       }
       if (next == on.size()) break;

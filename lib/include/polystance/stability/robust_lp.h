@@ -74,12 +74,17 @@ class RobustLp {
   const Simplex<double>::Summary& last_support_summary() const { return support_summary_; }
   /// Forget the support basis: the next Support is a cold start.
   void ResetSupportBasis() { support_.ResetBasis(); }
+  /// The next Support starts from `basis`, an optimal basis of an earlier Support of this LP
+  /// (last_support_summary().basis): a nearby direction then needs few pivots. Throws
+  /// std::invalid_argument (`basis`) per Simplex::SetBasis.
+  void SetSupportBasis(const LpBasis& basis) { support_.SetBasis(basis); }
 
  private:
   RobustModel model_;
   Simplex<double>::Options options_;
   Simplex<double> support_;
   Simplex<double>::Summary support_summary_;
+  Eigen::VectorXd objective_;  // Support's objective, sized once
   Simplex<double> membership_, margin_;
   bool membership_loaded_ = false, margin_loaded_ = false;
   Simplex<double>::Summary membership_summary_, margin_summary_;
