@@ -38,7 +38,7 @@ struct ExactConeOptions {
   /// Levenberg–Marquardt run) (ECO-003).
   int escapes = 3;
   /// Accelerated projected-gradient iterations per escape.
-  int escape_iterations = 300;
+  int escape_iterations = 3000;
   /// found needs CheckWitness's relative Newton–Euler residual ≤ this (STB-005's contract).
   double residual_tolerance = 1e-9;
   /// and CheckWitness's exact-cone violation ≤ this (the parametrization keeps it at rounding level).
