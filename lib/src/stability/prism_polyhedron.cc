@@ -249,27 +249,27 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
   double measured_at = std::numeric_limits<double>::infinity();
   bool precise = false, exhaustive = false;
   double gap_bound = std::numeric_limits<double>::infinity();
-  while (!empty && !failed) {
-    gap_bound = tight_bound();
-    if (!exhaustive && po.relative_precision == 0.0 && gap_bound <= po.precision && !open.empty()) {
-      volumes(&inner_volume, &outer_volume);
+  // The stopping test (PRM-002), true when the loop is done. Rebuilding the inner polytope costs as
+  // much as many queries, so volumes are measured only when the bound alone meets the precision,
+  // near the goal (bound ≤ 16·threshold and halved since the last measurement), or at the end.
+  auto converged = [&](double bound) {
+    const bool by_bound = !exhaustive && po.relative_precision == 0.0 && bound <= po.precision;
+    if (!by_bound && !open.empty() && !(bound <= 16.0 * threshold(outer_volume) && bound <= 0.5 * measured_at))
+      return false;
+    volumes(&inner_volume, &outer_volume);
+    measured_at = bound;
+    const double goal = threshold(outer_volume);
+    if (!exhaustive && (by_bound || open.empty() || bound <= goal || outer_volume - inner_volume <= goal)) {
       precise = true;
-      if (inner_volume > 0.0) break;
+      // A flat or tiny P can meet the precision with an empty inner polytope: refine to the end.
+      if (inner_volume > 0.0 || open.empty()) return true;
       exhaustive = true;
     }
-    // Rebuilding the inner polytope costs as much as many queries: measure only near the goal.
-    if ((gap_bound <= 16.0 * threshold(outer_volume) && gap_bound <= 0.5 * measured_at) || open.empty()) {
-      volumes(&inner_volume, &outer_volume);
-      measured_at = gap_bound;
-      if (!exhaustive && (open.empty() || gap_bound <= threshold(outer_volume) ||
-                          outer_volume - inner_volume <= threshold(outer_volume))) {
-        precise = true;
-        // A flat or tiny P can meet the precision with an empty inner polytope: refine to the end.
-        if (inner_volume > 0.0 || open.empty()) break;
-        exhaustive = true;
-      }
-      if (open.empty()) break;
-    }
+    return open.empty();
+  };
+  while (!empty && !failed) {
+    gap_bound = tight_bound();
+    if (converged(gap_bound)) break;
     if (pr.iterations >= po.max_iterations) break;
     const OpenEdge e = open.top();
     open.pop();
