@@ -82,12 +82,17 @@ void DoneWhenReport(benchmark::State& state) {
         }
     }
     samples.Print("samples (ridge, stairs_handrail; projection and prisms)");
+    std::fflush(stdout);
     const std::vector<Scenario> sets = testing::RandomStanceScenarios(20261215, count);
     for (std::size_t n = 0; n < sets.size(); ++n)
       for (PolyhedronMethod method : {PolyhedronMethod::kProjection, PolyhedronMethod::kPrisms}) {
         if (methods != "both" && methods != ToString(method)) continue;
         const RobustPolyhedron r = ComputeRobustPolyhedron(sets[n], 0, Floating(method));
         random.Add("random set " + std::to_string(n) + "/" + ToString(method), r, VerifyRobustPolyhedron(sets[n], 0, r));
+        if (random.polyhedra % 10 == 0) {  // a running tally, so that a long sweep shows progress
+          std::printf("  ... %d random polyhedra, %d certified\n", random.polyhedra, random.certified);
+          std::fflush(stdout);
+        }
       }
     random.Print(("random contact sets (" + std::to_string(count) + ", " + methods + ")").c_str());
     state.counters["certified"] = samples.certified + random.certified;
