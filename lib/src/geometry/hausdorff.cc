@@ -25,7 +25,9 @@ double DistanceToPolytope(const Vec3d& p, const Polytope3d& poly, Vec3d* closest
   if (poly.empty() || poly.faces.empty()) throw std::invalid_argument("polytope is empty");
   // The nearest point q of a convex polytope lies on a facet that p violates: p − q = Σ λ_k n_k
   // (λ ≥ 0) over the facets through q, so Σ λ_k (n_kᵀp − b_k) = |p − q|² > 0. Only those faces
-  // are searched.
+  // are searched — with a rounding margin: a point within rounding of the boundary can violate a
+  // neighbouring facet's rounded plane but not the one its nearest point lies on, so faces whose
+  // plane p lies on within 1e−9 (relative) are searched too.
   bool inside = true;
   for (const auto& h : poly.halfspaces) {
     if (Dot(h.normal, p) - h.offset > 0.0) inside = false;
@@ -39,8 +41,9 @@ double DistanceToPolytope(const Vec3d& p, const Polytope3d& poly, Vec3d* closest
   for (std::size_t f = 0; f < poly.faces.size(); ++f) {
     const auto& face = poly.faces[f];
     const auto& h = poly.halfspaces[f];
-    if (!(Dot(h.normal, p) - h.offset > 0.0)) continue;
     const double len = std::sqrt(SquaredNorm(h.normal));
+    const double margin = 1e-9 * (std::abs(h.offset) + len * std::sqrt(SquaredNorm(p)));
+    if (!(Dot(h.normal, p) - h.offset > -margin)) continue;
     const Vec3d n = h.normal / len;
     // Project on the face plane; inside the ccw polygon iff left of every edge (seen along n).
     const Vec3d q = p - (Dot(n, p) - h.offset / len) * n;
