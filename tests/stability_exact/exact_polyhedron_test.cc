@@ -5,8 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "polystance/geometry/hausdorff.h"
 #include "polystance/stability/robust_polyhedron.h"
 #include "polystance/stability_exact/exact_polyhedron.h"
+#include "polystance/testing/random_stances.h"
 #include "polystance/testing/scenario_builders.h"
 
 namespace polystance {
@@ -80,6 +82,27 @@ TEST(ExactPolyhedron, EXP_003_AgreesWithTheFloatingPath) {
     EXPECT_NEAR(e.inner.volume_value, f.projection.inner_volume, 1e-3);
     EXPECT_GE(e.gap_volume_value, 0.0);
   }
+}
+
+TEST(ExactPolyhedron, EXP_003_GEO_016_RegressionHausdorffBetweenInnersNearTheBoundary) {
+  // A random stance where a vertex of the floating inner polyhedron lies within rounding of the
+  // exact inner's boundary: the face search of DistanceToPolytope missed the face it lies on and
+  // reported 0.33 m instead of ~0 (bound: the larger d_H(I, O), 0.04 m).
+  std::mt19937 rng(125502923u);
+  Scenario s = testing::RandomStanceScenario(rng);
+  s.friction_sides = 4;
+  auto& contacts = s.stances[0].contacts;
+  if (contacts.size() > 3) contacts.erase(contacts.begin() + 3, contacts.end());
+  const auto& g = s.acceleration_polytope.vertices();
+  s.acceleration_polytope = AccelerationPolytope(std::vector<Vec3>(g.begin(), g.begin() + 4));
+  RobustPolyhedronOptions fo;
+  fo.projection.precision = 1e-2;
+  const RobustPolyhedron f = ComputeRobustPolyhedron(s, 0, fo);
+  const ExactPolyhedron e = ComputeExactPolyhedron(s, 0, Options(1e-2, ExactLoop::kFloatingCertified));
+  ASSERT_EQ(f.status(), ProjectionStatus::kOk);
+  ASSERT_EQ(e.status, ProjectionStatus::kOk);
+  const double bound = std::max(f.hausdorff, geometry::Hausdorff(e.inner.rounded, e.outer.rounded).distance);
+  EXPECT_LE(geometry::Hausdorff(f.projection.inner, e.inner.rounded).distance, bound + 1e-9);
 }
 
 TEST(ExactPolyhedron, EXP_004_OutcomesAndInputs) {

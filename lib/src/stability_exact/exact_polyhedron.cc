@@ -223,11 +223,13 @@ ExactPolyhedron ComputeExactPolyhedron(const Scenario& scenario, std::size_t sta
     };
     const ProjectionResult<double> p = RecursiveProjection<double>(floating_oracle, box_min_d, box_max_d, options.projection);
     const auto t0 = Clock::now();
-    geometry::OuterPolytope3<Q> outer(box_min, box_max);
-    std::int64_t tag = 0;
-    for (const auto& [d, h] : cuts) outer.Cut(d, h, tag++);
     Q inner_volume(0), outer_volume(0);
-    result.outer = Export(outer.ToPolytope(), &outer_volume);
+    if (p.status != ProjectionStatus::kEmpty && p.status != ProjectionStatus::kInvalidOptions) {
+      geometry::OuterPolytope3<Q> outer(box_min, box_max);
+      std::int64_t tag = 0;
+      for (const auto& [d, h] : cuts) outer.Cut(d, h, tag++);
+      result.outer = Export(outer.ToPolytope(), &outer_volume);
+    }
     ProjectionResult<Q> exact;
     exact.status = p.status;
     exact.message = p.message;
