@@ -121,6 +121,24 @@ TEST(RobustLp, STB_004_STB_007_FlatSquareSupportMatchesClosedForm) {
   EXPECT_THROW(lp.Support(Vec3(std::nan(""), 0, 0)), std::invalid_argument);
 }
 
+TEST(RobustLp, STB_004_SetSupportBasisRestartsFromAStoredBasis) {
+  const Scenario s = Sample("flat_square");
+  RobustLp lp(RobustModel(s, s.stances[0]));
+  ASSERT_EQ(lp.Support(Vec3(1, 0, 0)).status, LpStatus::kOptimal);
+  const LpBasis at_x = lp.last_support_summary().basis;
+  ASSERT_EQ(lp.Support(Vec3(0, -1, 0)).status, LpStatus::kOptimal);
+  // Back to the stored basis of +x: the same direction is optimal there without a pivot.
+  lp.SetSupportBasis(at_x);
+  const SupportResult again = lp.Support(Vec3(1, 0, 0));
+  ASSERT_EQ(again.status, LpStatus::kOptimal);
+  EXPECT_TRUE(again.warm_start);
+  EXPECT_EQ(again.iterations, 0);
+  EXPECT_NEAR(again.value, FlatSquareHalfWidth(0.2), 1e-9);
+  LpBasis wrong = at_x;
+  wrong.structural.pop_back();
+  EXPECT_THROW(lp.SetSupportBasis(wrong), std::invalid_argument);
+}
+
 TEST(RobustLp, STB_005_STB_006_STB_007_FlatSquareMembershipInsideAndOutside) {
   const Scenario s = Sample("flat_square");
   RobustLp lp(RobustModel(s, s.stances[0]));
