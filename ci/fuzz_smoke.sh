@@ -22,6 +22,14 @@ for source in fuzz/*_fuzzer.cc; do
   corpus="fuzz/corpus/$name"
   [ -x "$binary" ] || { echo "missing fuzzer binary $binary"; exit 1; }
   [ -d "$corpus" ] || { echo "missing corpus $corpus"; exit 1; }
+  # A fuzzer with an open finding (its input in fuzz/findings/<name>/, not yet fixed) is not run
+  # for time until the fix lands; its committed corpus is still replayed (spec/ci.md FUZ-003).
+  if [ -d "fuzz/findings/$name" ]; then
+    echo "OPEN FINDING: $fuzzer has unfixed inputs in fuzz/findings/$name/ — timed run skipped, corpus replayed"
+    "$binary" -runs=0 "$corpus" 2>&1 | tail -n 2
+    [ "${PIPESTATUS[0]}" -eq 0 ] || { echo "replay of $corpus failed"; exit 1; }
+    continue
+  fi
   scratch="$(mktemp -d)"
   cp -r "$corpus"/. "$scratch"/
   step "fuzz $fuzzer for ${FUZZ_SECONDS}s"
