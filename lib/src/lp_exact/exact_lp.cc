@@ -208,6 +208,20 @@ ExactLpResult Run(const LpProblem<double>& problem, const LpBasis* basis, const 
   return r;
 }
 
+// The verdict of a floating Farkas vector whose exact gap yᵀb − h(Aᵀy) is positive (LPX-005).
+ExactLpResult CertifiedInfeasible(const RationalVector& y, const Q& gap, Clock::time_point start) {
+  ExactLpResult r;
+  r.status = LpStatus::kInfeasible;
+  r.message = "certified: the floating Farkas y has an exact gap > 0";
+  Export(y, &r.farkas, &r.farkas_value);
+  r.farkas_gap = RationalString(gap);
+  r.verified = r.certified = true;
+  r.x_value.resize(0);
+  r.y_value.resize(0);
+  r.time_ms = MillisecondsSince(start);
+  return r;
+}
+
 RationalVector ExactFarkasVector(const LpProblem<double>& problem, const Eigen::VectorXd& y) {
   if (y.size() != problem.rows())
     throw std::invalid_argument("y: must have A.rows() = " + std::to_string(problem.rows()) + " entries");
@@ -262,16 +276,7 @@ ExactLpResult CertifyFloatingOptimum(const LpProblem<double>& problem, const Sim
     const LpProblem<Q> qp = ToExact(problem);
     Q gap(0);
     if (FarkasGap(qp, y, &gap) && Q(0) < gap) {
-      ExactLpResult r;
-      r.status = LpStatus::kInfeasible;
-      r.message = "certified: the floating Farkas y has an exact gap > 0";
-      Export(y, &r.farkas, &r.farkas_value);
-      r.farkas_gap = RationalString(gap);
-      r.verified = r.certified = true;
-      r.x_value.resize(0);
-      r.y_value.resize(0);
-      r.time_ms = MillisecondsSince(start);
-      return r;
+      return CertifiedInfeasible(y, gap, start);
     }
   }
   return Run(problem, summary.basis.empty() ? nullptr : &summary.basis, options, Mode::kFallback);
@@ -372,15 +377,7 @@ ExactLpResult ExactLp::Solve() {
     }
     Q gap(0);
     if (finite && FarkasGap(qp, y, &gap) && Q(0) < gap) {
-      r.status = LpStatus::kInfeasible;
-      r.message = "certified: the floating Farkas y has an exact gap > 0";
-      Export(y, &r.farkas, &r.farkas_value);
-      r.farkas_gap = RationalString(gap);
-      r.verified = r.certified = true;
-      r.x_value.resize(0);
-      r.y_value.resize(0);
-      r.time_ms = MillisecondsSince(start);
-      return r;
+      return CertifiedInfeasible(y, gap, start);
     }
   }
   if (fs.basis.empty()) {
