@@ -16,6 +16,7 @@
 #include "polystance/core/samples.h"
 #include "polystance/core/scenario_io.h"
 #include "polystance/stability/robust_polyhedron.h"
+#include "polystance/testing/random_stances.h"
 
 namespace polystance {
 namespace {
@@ -73,8 +74,7 @@ BENCHMARK_CAPTURE(PaperStances, stairs_handrail, "stairs_handrail")
     ->ArgsProduct({benchmark::CreateDenseRange(0, 12, 1), {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
-// Random contact sets: 2–5 point or surface contacts, random normals within 60° of vertical,
-// μ in [0.2, 1.2], optional force bounds, G a random symmetric set; counts each outcome.
+// Random contact sets (testing::RandomStanceScenario); counts each outcome.
 void RandomSweep() {
   const char* env = std::getenv("POLYSTANCE_SWEEP");
   const int count = env ? std::atoi(env) : 1000;
@@ -83,37 +83,13 @@ void RandomSweep() {
   const PolyhedronMethod method = method_env && std::string(method_env) == "projection" ? PolyhedronMethod::kProjection
                                                                                         : PolyhedronMethod::kPrisms;
   std::mt19937 rng(20261214);
-  std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
   std::map<std::string, int> outcomes;
   double total_ms = 0;
   const char* cross_env = std::getenv("POLYSTANCE_SWEEP_CROSSCHECK");
   const int cross_every = std::max(1, cross_env ? std::atoi(cross_env) : 25);
   int cross_checked = 0, cross_disagreements = 0;
   for (int n = 0; n < count; ++n) {
-    Scenario s;
-    s.name = "random";
-    s.mass = 20 + 60 * unit(rng);
-    s.friction_sides = 4 + static_cast<int>(12 * unit(rng));
-    s.com_box = ComBox(Vec3(-2, -2, 0), Vec3(2, 2, 2));
-    const double a = 0.6 * unit(rng);
-    s.acceleration_polytope = AccelerationPolytope({Vec3(a, 0, 0), Vec3(-a, 0, 0), Vec3(0, a, 0), Vec3(0, -a, 0),
-                                                    Vec3(0, 0, a * unit(rng)), Vec3(0, 0, -a * unit(rng))});
-    Stance stance{"s", {}, StanceAction::kInitial, std::nullopt};
-    const int contacts = 2 + static_cast<int>(4 * unit(rng));
-    for (int c = 0; c < contacts; ++c) {
-      Vec3 normal(0.8 * u(rng), 0.8 * u(rng), 1.0);
-      const Vec3 position(0.6 * u(rng), 0.6 * u(rng), 0.3 * unit(rng));
-      NormalForceBounds bounds;
-      if (unit(rng) < 0.3) bounds.max = 100 + 900 * unit(rng);
-      if (unit(rng) < 0.1) bounds.min = 5 * unit(rng);
-      const std::string name = "c" + std::to_string(c);
-      const double mu = 0.2 + unit(rng);
-      stance.contacts.push_back(unit(rng) < 0.5
-                                    ? Contact::Point(name, position, FrameFromNormal(normal), mu, bounds)
-                                    : Contact::Surface(name, position, FrameFromNormal(normal),
-                                                       {0.02 + 0.1 * unit(rng), 0.02 + 0.06 * unit(rng)}, mu, bounds));
-    }
-    s.stances = {stance};
+    const Scenario s = testing::RandomStanceScenario(rng);  // the same draws as before the helper existed
     RobustPolyhedronOptions options;
     options.projection.precision = 1e-3;
     options.method = method;
