@@ -261,6 +261,30 @@ TEST(ConvexHull3, GEO_003_GEO_004_CoplanarFoldAndSliverRegression) {
   }
 }
 
+// Regression (hv fuzzer, CI rehearsal 2026-12-15; fuzz/corpus/hv/regression_coplanar_tilt.bin):
+// eight points on the plane y = 0 to within ~τ/4 plus an apex. Each cone facet across the
+// near-planar face took its own thin triangle's plane (tilted by ~τ/height); the tilts added up
+// until a hull vertex lay 19τ beyond a facet of the same face. Cone facets that continue a
+// coplanar facet now take its plane.
+TEST(ConvexHull3, GEO_003_CoplanarFaceKeepsOnePlaneRegression) {
+  const std::vector<Vec3d> pts = {{-0x1.000000004p-16, -0x1.fffffffep-17, 0x1p-48},
+                                  {0x1.4p-12, 0x1.4p-46, 0x0p+0},
+                                  {0x0p+0, 0x1p-46, 0x0p+0},
+                                  {0x1.38p-11, 0x0p+0, 0x1p-46},
+                                  {0x0p+0, 0x0p+0, 0x1.00000018cp-16},
+                                  {0x1.000000002p-13, 0x1p-48, 0x1.4p-12},
+                                  {0x1.4p-14, 0x0p+0, 0x0p+0},
+                                  {0x0p+0, 0x1.4p-46, 0x0p+0},
+                                  {0x0p+0, 0x1p-46, 0x1.ffffffe94p-16}};
+  Hull hull;
+  ASSERT_EQ(hull.Build(pts), HullStatus::kOk);
+  EXPECT_EQ(hull.numerical_failures(), 0);
+  EXPECT_EQ(hull.facets().size(), 2 * hull.Vertices().size() - 4);
+  for (const auto& f : hull.facets()) {
+    for (const auto& p : pts) EXPECT_LE(hull.SignedDistance(f, p), hull.tolerance());
+  }
+}
+
 TEST(ConvexHull3, GEO_004_RandomPointsMatchBruteForceFacets) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     std::vector<Vec3d> pts = RandomPointsInCube(25, seed);

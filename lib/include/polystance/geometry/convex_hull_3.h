@@ -491,6 +491,14 @@ typename ConvexHull3<T>::InsertResult ConvexHull3<T>::Insert(const Point& p) {
         const Point wc = uu * (c - a) - Dot(c - a, u) * u;
         const Point wp = uu * (p - a) - Dot(p - a, u) * u;
         folds = T(0) < Dot(wc, wp);
+        if constexpr (!NumberTraits<T>::kExact) {
+          // The new facet continues g's plane: give it g's plane. A triangle's own plane through
+          // points that are coplanar only within τ is tilted by ~τ/height, and such tilts add up
+          // along a near-planar face until earlier points lie beyond it by many τ (regression:
+          // fuzz/corpus/hv/regression_coplanar_tilt.bin). One plane per coplanar region keeps
+          // every vertex of the region within τ of it.
+          if (!folds) f.normal = g.normal, f.offset = g.offset;
+        }
       }
       if (!folds) continue;
       if (dist_[h.outside_facet] < -tol_) {  // g is clearly not visible: no consistent repair
