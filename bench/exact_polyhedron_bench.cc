@@ -1,5 +1,6 @@
 // Exact vs floating robust polyhedra (issue 4, spec/exact_polyhedron.md): the time ratio
-// exact/double on the stabiliplus-like set and the paper's stances, run in the same process, and
+// exact/double (counter exact_over_float) on the stabiliplus-like set (WallPush/2: ε = 1e-2,
+// WallPush/3: ε = 1e-3) and the paper's stances, run in the same process, and
 // an agreement report over random contact sets. Run: build/release/bench/exact_polyhedron_bench
 //   POLYSTANCE_EXACT_SWEEP=N random sets in the report (default 100; 0 skips it; 1000 for the
 //   issue's figure, ≈ an hour); POLYSTANCE_EXACT_PRECISION=EPS their precision (default 1e-2).
@@ -39,9 +40,13 @@ void Compare(benchmark::State& state, const Scenario& s, std::size_t stance, dou
   }
   state.counters["float_ms"] = benchmark::Counter(float_ms, benchmark::Counter::kAvgIterations);
   state.counters["exact_ms"] = benchmark::Counter(exact_ms, benchmark::Counter::kAvgIterations);
-  state.counters["ratio"] = exact_ms / float_ms;
+  // The issue's figure: exact time / floating time of the same stance and precision, same process
+  // (target ≤ 5 on WallPush; wall times, so a loaded machine shifts both).
+  state.counters["exact_over_float"] = exact_ms / float_ms;
   state.counters["lps"] = e.support_queries;
   state.counters["certified"] = e.support_queries > 0 ? double(e.certified_queries) / e.support_queries : 0.0;
+  state.counters["fallbacks"] = e.fallback_queries;
+  state.counters["rounded_inner"] = e.rounded_inner_points;
   state.counters["exact_lp_ms"] = e.exact_lp_ms;
   state.counters["exact_geometry_ms"] = e.exact_geometry_ms;
   state.SetLabel(s.stances[stance].name + " " + ToString(loop) + " " + ToString(e.status));

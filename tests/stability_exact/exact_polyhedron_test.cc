@@ -8,6 +8,7 @@
 #include "polystance/geometry/hausdorff.h"
 #include "polystance/stability/robust_polyhedron.h"
 #include "polystance/stability_exact/exact_polyhedron.h"
+#include "polystance/stability_exact/polyhedron_verifier.h"
 #include "polystance/testing/random_stances.h"
 #include "polystance/testing/scenario_builders.h"
 
@@ -42,7 +43,9 @@ TEST(ExactPolyhedron, EXP_001_EXP_002_FlatSquareIsRecoveredExactlyByEveryLoopAnd
   std::string reference_volume;
   for (ExactLoop loop : {ExactLoop::kFloatingCertified, ExactLoop::kExact}) {
     for (ExactSupportPath path : {ExactSupportPath::kCertified, ExactSupportPath::kExactSimplex}) {
-      const ExactPolyhedron r = ComputeExactPolyhedron(s, 0, Options(0.0, loop, path));
+      ExactPolyhedronOptions o = Options(0.0, loop, path);
+      o.short_coordinates = false;  // the exact support points and values (EXP-005)
+      const ExactPolyhedron r = ComputeExactPolyhedron(s, 0, o);
       SCOPED_TRACE(std::string(ToString(loop)) + " " + ToString(path));
       ASSERT_EQ(r.status, ProjectionStatus::kOk) << r.message;
       EXPECT_EQ(r.gap_volume, "0");
@@ -103,6 +106,39 @@ TEST(ExactPolyhedron, EXP_003_GEO_016_RegressionHausdorffBetweenInnersNearTheBou
   ASSERT_EQ(e.status, ProjectionStatus::kOk);
   const double bound = std::max(f.hausdorff, geometry::Hausdorff(e.inner.rounded, e.outer.rounded).distance);
   EXPECT_LE(geometry::Hausdorff(f.projection.inner, e.inner.rounded).distance, bound + 1e-9);
+}
+
+TEST(ExactPolyhedron, EXP_005_ShortCoordinatesKeepTheExactBoundsAtLowerCost) {
+  // Short coordinates: the inner vertices are doubles proved in S exactly, the outer offsets
+  // the exact support values rounded up. Same queries; O ⊇ the exact-values O; volumes within 1e−6.
+  const Scenario s = Sample("ridge");
+  ExactPolyhedronOptions exact_values = Options(1e-2, ExactLoop::kFloatingCertified);
+  exact_values.short_coordinates = false;
+  const ExactPolyhedron e = ComputeExactPolyhedron(s, 0, exact_values);
+  const ExactPolyhedron r = ComputeExactPolyhedron(s, 0, Options(1e-2, ExactLoop::kFloatingCertified));
+  ASSERT_EQ(e.status, ProjectionStatus::kOk) << e.message;
+  ASSERT_EQ(r.status, ProjectionStatus::kOk) << r.message;
+  EXPECT_EQ(e.rounded_inner_points, 0);
+  EXPECT_EQ(r.support_queries, e.support_queries);
+  EXPECT_EQ(r.certified_queries + r.fallback_queries, r.support_queries);
+  EXPECT_GT(r.rounded_inner_points, 0);
+  EXPECT_LE(r.rounded_inner_points, r.support_queries);
+  EXPECT_GE(r.outer.volume_value, e.outer.volume_value * (1.0 - 1e-15));
+  EXPECT_NEAR(r.outer.volume_value / e.outer.volume_value, 1.0, 1e-6);
+  EXPECT_NEAR(r.inner.volume_value / e.inner.volume_value, 1.0, 1e-6);
+  EXPECT_GE(r.gap_volume_value, 0.0);
+  if (r.rounded_inner_points == r.support_queries) {
+    // Every inner vertex is then a double (rounded == exact): the verifier proves each in S.
+    const PolyhedronVerification v = VerifyPolyhedron(RobustModel(s, s.stances[0]),
+                                                      [&] {
+                                                        std::vector<Vec3> vertices;
+                                                        for (const auto& c : r.inner.rounded.vertices)
+                                                          vertices.emplace_back(c.x, c.y, c.z);
+                                                        return vertices;
+                                                      }(),
+                                                      {});
+    EXPECT_TRUE(v.certified) << v.message;
+  }
 }
 
 TEST(ExactPolyhedron, EXP_004_OutcomesAndInputs) {

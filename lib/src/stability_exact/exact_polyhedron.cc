@@ -5,6 +5,8 @@
 #include "polystance/stability_exact/exact_polyhedron.h"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,6 +14,7 @@
 #include "polystance/geometry/gmpq_traits.h"
 #include "polystance/stability/recursive_projection.h"
 #include "polystance/stability/robust_lp.h"
+#include "polystance/stability_exact/polyhedron_verifier.h"
 
 namespace polystance {
 namespace {
@@ -110,6 +113,8 @@ class ExactSupportOracle {
     return answer;
   }
 
+  const RobustModel& model() const { return floating_.model(); }
+
   /// The oracle of the exact loop: d is an exact facet normal.
   SupportAnswer<Q> operator()(const QVec3& d) {
     return Solve(d, Vec3(CGAL::to_double(d.x), CGAL::to_double(d.y), CGAL::to_double(d.z)));
@@ -137,6 +142,48 @@ ExactPolytope Export(const geometry::Polytope3<Q>& p, Q* volume_out) {
   out.volume = RationalString(volume);
   out.volume_value = CGAL::to_double(volume);
   *volume_out = volume;
+  return out;
+}
+
+// The smallest double ≥ h (EXP-005): the cut dᵀc ≤ RoundUp(h(d)) is as valid as dᵀc ≤ h(d), and
+// the outer polytope of double planes has short vertex coordinates.
+Q RoundUp(const Q& h) {
+  double r = CGAL::to_double(h);
+  while (Q(r) < h) r = std::nextafter(r, std::numeric_limits<double>::infinity());
+  return Q(r);
+}
+
+// Inner points with double coordinates (EXP-005): each exact support point p is rounded after a
+// pull of a relative δ towards the centroid g of the points, g + (1 − δ)(p − g), and kept when
+// the exact membership LP (VerifyPolyhedron, VER-002) proves it in S; otherwise p itself is kept.
+// Short coordinates keep the exact hull cheap; every point is exactly in S either way.
+std::vector<QVec3> ShortInnerPoints(const RobustModel& model, const std::vector<QVec3>& points, int* rounded) {
+  constexpr double kPull = 1e-9;
+  std::vector<Vec3> candidates;
+  Vec3 g = Vec3::Zero();
+  for (const QVec3& p : points) {
+    candidates.emplace_back(CGAL::to_double(p.x), CGAL::to_double(p.y), CGAL::to_double(p.z));
+    g += candidates.back();
+  }
+  if (!points.empty()) g /= static_cast<double>(points.size());
+  for (Vec3& c : candidates) c = g + (1.0 - kPull) * (c - g);
+  VerifierOptions vo;
+  vo.keep_evidence = false;
+  const PolyhedronVerification v = VerifyPolyhedron(model, candidates, {}, vo);
+  std::vector<bool> failed(points.size(), false);
+  for (const VerificationFailure& f : v.failures)
+    if (f.vertex >= 0 && f.vertex < static_cast<int>(points.size())) failed[static_cast<std::size_t>(f.vertex)] = true;
+  std::vector<QVec3> out;
+  out.reserve(points.size());
+  *rounded = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (failed[k]) {
+      out.push_back(points[k]);
+    } else {
+      out.push_back(ToExact(candidates[k]));
+      ++*rounded;
+    }
+  }
   return out;
 }
 
@@ -227,7 +274,7 @@ ExactPolyhedron ComputeExactPolyhedron(const Scenario& scenario, std::size_t sta
     if (p.status != ProjectionStatus::kEmpty && p.status != ProjectionStatus::kInvalidOptions) {
       geometry::OuterPolytope3<Q> outer(box_min, box_max);
       std::int64_t tag = 0;
-      for (const auto& [d, h] : cuts) outer.Cut(d, h, tag++);
+      for (const auto& [d, h] : cuts) outer.Cut(d, options.short_coordinates ? RoundUp(h) : h, tag++);
       result.outer = Export(outer.ToPolytope(), &outer_volume);
     }
     ProjectionResult<Q> exact;
@@ -236,6 +283,7 @@ ExactPolyhedron ComputeExactPolyhedron(const Scenario& scenario, std::size_t sta
     if (p.status == ProjectionStatus::kOk || p.status == ProjectionStatus::kIterationLimit ||
         p.status == ProjectionStatus::kNumericalFailure) {
       geometry::ConvexHull3<Q> hull;
+      if (options.short_coordinates) points = ShortInnerPoints(oracle.model(), points, &result.rounded_inner_points);
       if (hull.Build(points) == geometry::HullStatus::kOk) {
         result.inner = Export(hull.ToPolytope(), &inner_volume);
       } else if (p.status != ProjectionStatus::kNumericalFailure) {

@@ -640,9 +640,49 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
         estimated = q >= 0;
       }
     }
+    // The exact pass of an exact type skips the columns whose double estimate of d_j proves them
+    // not eligible (LPX-001): with ã, ỹ, c̃ the double images (relative error ≤ 2⁻⁵² each, in the
+    // normal range) and M = |c̃_j| + Σ|ã_ij ỹ_i|, the computed estimate is within (k + 4)·2⁻⁵²·M
+    // of the exact d_j (k the column's nonzeros), below the bound used, so a larger estimate has
+    // d_j's sign. Only columns with an inconclusive estimate are priced exactly.
+    bool filter = false;
+    if constexpr (Traits::kExact) {
+      if (!estimated) {
+        filter = true;
+        for (Index i = 0; i < m_; ++i) {
+          if (bland || devex) approx_y_[i] = Traits::ToDouble(y_[i]);
+          const double a = std::abs(approx_y_[i]);
+          if (y_[i] != Scalar(0) && !(a > 1e-200 && a < 1e200)) filter = false;
+        }
+      }
+    }
+    [[maybe_unused]] auto ruled_out = [&](Index j, VariableStatus st) {
+      double dj = phase1 ? 0.0 : approx_cost_[j];
+      if (!phase1 && dj == 0.0 && cost_[j] != Scalar(0)) return false;
+      double magnitude = std::abs(dj);
+      Index terms = 1;
+      if (j >= n_) {
+        dj -= approx_y_[j - n_];
+        magnitude += std::abs(approx_y_[j - n_]);
+      } else {
+        for (Index p = col_start_[j]; p < col_start_[j + 1]; ++p) {
+          const double a = approx_value_[p];
+          if (!(std::abs(a) > 1e-200)) return false;
+          const double t = a * approx_y_[row_index_[p]];
+          dj -= t;
+          magnitude += std::abs(t);
+        }
+        terms = col_start_[j + 1] - col_start_[j];
+      }
+      if (!(std::abs(dj) > static_cast<double>(terms + 4) * 4.5e-16 * magnitude + 1e-290)) return false;
+      return (st == VariableStatus::kAtLower && dj > 0.0) || (st == VariableStatus::kAtUpper && dj < 0.0);
+    };
     for (Index j = 0; !estimated && j < total_; ++j) {
       const VariableStatus st = status_[j];
       if (st == VariableStatus::kBasic || IsFixed(j)) continue;
+      if constexpr (Traits::kExact) {
+        if (filter && ruled_out(j, st)) continue;
+      }
       const Scalar dj = (phase1 ? Scalar(0) : cost_[j]) - ColumnDot(j, y_);
       d_[j] = dj;
       const bool eligible = (st == VariableStatus::kAtLower && dj < -tau) ||
@@ -710,6 +750,12 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
           *to_upper = false;
         }
         *ratio = (xj - bound) / a;
+        if constexpr (Traits::kExact) {
+          if (delta == Scalar(0)) {  // no relaxation: spare the exact division
+            *relaxed = *ratio;
+            return true;
+          }
+        }
         *relaxed = (xj - bound + delta * (Scalar(1) + Traits::Abs(bound))) / a;
       } else {  // x_j increases
         if (below) {
@@ -722,6 +768,12 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
           *to_upper = true;
         }
         *ratio = (bound - xj) / -a;
+        if constexpr (Traits::kExact) {
+          if (delta == Scalar(0)) {
+            *relaxed = *ratio;
+            return true;
+          }
+        }
         *relaxed = (bound - xj + delta * (Scalar(1) + Traits::Abs(bound))) / -a;
       }
       return true;

@@ -50,6 +50,13 @@ struct ExactPolyhedronOptions {
   ProjectionOptions projection;
   ExactLoop loop = ExactLoop::kFloatingCertified;
   ExactSupportPath support_path = ExactSupportPath::kCertified;
+  /// kFloatingCertified (EXP-005): the exact result from short numbers — inner vertices that are
+  /// double roundings of the exact support points pulled by 1e−9 towards their centroid, each
+  /// proved in S by the exact membership LP (else the exact point), and cuts whose offsets are the
+  /// exact support values rounded up to doubles. Still exactly I ⊆ S ⊆ O, at a fraction of the
+  /// exact-geometry cost; false keeps the exact support points and values (I = O = S exactly for
+  /// a polytope at precision 0).
+  bool short_coordinates = true;
   /// Cap on exact simplex iterations per query (a query over the cap fails: status numerical_failure).
   int max_exact_iterations = 100000;
   bool Validate(std::string* why) const;
@@ -81,6 +88,9 @@ struct ExactPolyhedron {
   /// kCertified: queries whose floating basis was exactly optimal / that needed the exact simplex.
   int certified_queries = 0;
   int fallback_queries = 0;
+  /// kFloatingCertified: inner vertices that are certified double roundings of the exact support
+  /// points (the others are the exact points themselves, EXP-005).
+  int rounded_inner_points = 0;
   long exact_iterations = 0;   ///< exact simplex iterations over all queries
   long float_iterations = 0;   ///< floating simplex iterations (kCertified)
   double float_lp_ms = 0.0;    ///< time in the floating LPs (kCertified)
