@@ -236,6 +236,33 @@ TEST(OuterPolytope3, GEO_010_RandomTangentCutsMatchBruteForce) {
   EXPECT_GT(o.Volume(), 4.0 / 3.0 * M_PI);
 }
 
+TEST(OuterPolytope3, GEO_011_VolumeAndResetMatchAFreshPolytope) {
+  // Volume() is PolytopeVolume(ToPolytope()); a Reset polytope cut again equals a new one cut the
+  // same way (same ids, vertices, incidences), whatever it held before.
+  Outer reused({-2, -2, -2}, {2, 2, 2});
+  for (const auto& n : testing::RandomPointsOnSphere(60, 5)) reused.Cut(n, 0.7);
+  EXPECT_NEAR(reused.Volume(), PolytopeVolume(reused.ToPolytope()), 1e-12);
+  for (std::uint64_t seed : {17u, 18u}) {
+    reused.Reset({-2, -2, -2}, {2, 2, 2});
+    EXPECT_EQ(reused.vertices().size(), 8u);
+    EXPECT_DOUBLE_EQ(reused.Volume(), 64.0);
+    Outer fresh({-2, -2, -2}, {2, 2, 2});
+    for (const auto& n : testing::RandomPointsOnSphere(40, seed)) {
+      const CutResult a = reused.Cut(n, 1.0), b = fresh.Cut(n, 1.0);
+      EXPECT_EQ(a.status, b.status);
+      EXPECT_EQ(a.id, b.id);
+    }
+    ExpectConsistent(reused);
+    ASSERT_EQ(reused.vertices().size(), fresh.vertices().size());
+    for (std::size_t v = 0; v < fresh.vertices().size(); ++v) {
+      EXPECT_EQ(reused.vertices()[v], fresh.vertices()[v]);
+      EXPECT_EQ(reused.incidences()[v], fresh.incidences()[v]);
+    }
+    EXPECT_EQ(reused.Volume(), fresh.Volume());
+    EXPECT_NEAR(reused.Volume(), PolytopeVolume(reused.ToPolytope()), 1e-12);
+  }
+}
+
 TEST(OuterPolytope3, GEO_012_SupportGapsOfTetrahedronInCube) {
   ConvexHull3<double> inner;
   ASSERT_EQ(inner.Build({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}), HullStatus::kOk);

@@ -81,9 +81,14 @@ class OuterPolytope3 {
   /// an empty polytope gives 0 with *argmax = −1.
   T MaxSlack(const Point& normal, const T& offset, int* argmax = nullptr) const;
 
-  T Volume() const { return PolytopeVolume(ToPolytope()); }
+  /// PolytopeVolume(ToPolytope()), without building the polytope.
+  T Volume() const;
   /// Faces ordered counter-clockwise from outside, one per facet, aligned with halfspaces().
   Polytope3<T> ToPolytope() const;
+  /// Back to the box [box_min, box_max] with the same options, as a new object would be (ids from
+  /// 0 again), but keeping the storage of earlier cuts: rebuilding by cuts then allocates little.
+  /// Throws as the constructor.
+  void Reset(const Point& box_min, const Point& box_max);
 
  private:
   static std::uint64_t MaskOf(std::uint64_t id) { return std::uint64_t{1} << (id & 63u); }
@@ -104,6 +109,10 @@ class OuterPolytope3 {
   std::vector<int> index_of_id_;  // id → index in halfspaces_ or −1: FindHalfspace in O(1)
   std::uint64_t next_id_ = 0;
   void IndexHalfspaces();
+  // Calls visit(face) for each facet in halfspaces() order, its vertex indices chained and
+  // oriented as in ToPolytope (the vector is reused between calls).
+  template <class Visit>
+  void ForEachFace(Visit&& visit) const;
   // Workspace reused across cuts.
   std::vector<T> slack_;
   std::vector<Point> new_vertices_;
@@ -112,6 +121,18 @@ class OuterPolytope3 {
   std::vector<std::size_t> beyond_;          // removed vertices of the current cut
   std::vector<int> vertex_count_;            // id → number of vertices on that facet
   std::vector<std::uint64_t> touched_, dropped_;
+  std::vector<std::uint32_t> stamp_;  // id → stamp_now_ when a facet of a removed vertex
+  std::uint32_t stamp_now_ = 0;
+  // Incidence lists no vertex uses now, kept for their storage (Reset and shrinking cuts give them
+  // back, growing cuts take them).
+  std::vector<std::vector<std::uint64_t>> spare_;
+  std::vector<std::uint64_t> TakeSpare() {
+    if (spare_.empty()) return {};
+    std::vector<std::uint64_t> list = std::move(spare_.back());
+    spare_.pop_back();
+    list.clear();
+    return list;
+  }
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -245,18 +266,29 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
     tol = T(0);
   }
   const std::uint64_t id = next_id_++;
-  // The removed vertices, listed once. A kept vertex whose facet filter (mask_) meets none of a
-  // removed vertex's shares no facet with it, so the edge search below is O(kept · removed) cheap
-  // tests, and only the survivors merge their incidence lists.
+  // The removed vertices, listed once, and their facets marked (stamp_[f] == stamp_now_). A kept
+  // vertex joined to a removed one by an edge shares ≥ 2 of its facets, so a kept vertex on fewer
+  // than 2 marked facets is skipped at once; of the others, a pair whose facet filters (mask_) do
+  // not meet shares no facet, and only the survivors merge their incidence lists.
   beyond_.clear();
   for (std::size_t v = 0; v < nv; ++v)
     if (tol < slack_[v]) beyond_.push_back(v);
+  if (++stamp_now_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    stamp_now_ = 1;
+  }
+  if (stamp_.size() < next_id_) stamp_.resize(next_id_, 0u);
+  for (std::size_t w : beyond_)
+    for (std::uint64_t f : incidence_[w]) stamp_[f] = stamp_now_;
   // New vertices, one on each edge from a kept vertex u (strictly inside) to a removed one w.
   // Keep the incidence vectors' storage across cuts: only grow the pool.
   new_vertices_.clear();
   std::size_t added = 0;
   for (std::size_t u = 0; u < nv; ++u) {
     if (!(slack_[u] < -tol)) continue;
+    int marked = 0;
+    for (std::uint64_t f : incidence_[u]) marked += stamp_[f] == stamp_now_ ? 1 : 0;
+    if (marked < 2) continue;
     const std::uint64_t mu = mask_[u];
     for (std::size_t w : beyond_) {
       if ((mu & mask_[w]) == 0) continue;
@@ -264,7 +296,7 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
       // x = u + t (w − u) with t = s_u / (s_u − s_w) ∈ (0, 1): the point of the edge on the plane.
       const T t = slack_[u] / (slack_[u] - slack_[w]);
       new_vertices_.push_back(vertices_[u] + t * (vertices_[w] - vertices_[u]));
-      if (added == new_incidence_.size()) new_incidence_.emplace_back();
+      if (added == new_incidence_.size()) new_incidence_.push_back(TakeSpare());
       std::vector<std::uint64_t>& inc = new_incidence_[added++];
       inc.clear();
       std::set_intersection(incidence_[u].begin(), incidence_[u].end(), incidence_[w].begin(),
@@ -328,14 +360,17 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   }
   vertices_.resize(kept);
   mask_.resize(kept);
-  if (incidence_.size() < kept + added) incidence_.resize(kept + added);
+  while (incidence_.size() < kept + added) incidence_.push_back(TakeSpare());
   for (std::size_t k = 0; k < added; ++k) {
     vertices_.push_back(new_vertices_[k]);
     incidence_[kept + k].swap(new_incidence_[k]);
     mask_.push_back(MaskOf(incidence_[kept + k]));
     for (std::uint64_t f : incidence_[kept + k]) ++vertex_count_[f];
   }
-  incidence_.resize(kept + added);
+  while (incidence_.size() > kept + added) {
+    spare_.push_back(std::move(incidence_.back()));
+    incidence_.pop_back();
+  }
   // Drop the halfspaces that no longer carry a 2D face (fewer than 3 vertices): every facet had
   // ≥ 3 before the cut, so only a facet of a removed vertex, or the new one, can fall below.
   dropped_.clear();
@@ -395,30 +430,39 @@ T OuterPolytope3<T>::MaxSlack(const Point& normal, const T& offset, int* argmax)
 }
 
 template <class T>
-Polytope3<T> OuterPolytope3<T>::ToPolytope() const {
-  Polytope3<T> out;
-  out.vertices = vertices_;
-  out.halfspaces = halfspaces_;
-  // The vertices of each facet, ascending, in one pass over the incidences.
-  std::vector<std::vector<int>> on_facet(halfspaces_.size());
-  for (std::size_t v = 0; v < vertices_.size(); ++v) {
+template <class Visit>
+void OuterPolytope3<T>::ForEachFace(Visit&& visit) const {
+  // The vertices of each facet, ascending, in one pass over the incidences (one flat array: the
+  // facets' lists are its consecutive ranges).
+  const std::size_t nf = halfspaces_.size();
+  std::vector<int> start(nf + 1, 0), on_all;
+  for (std::size_t v = 0; v < vertices_.size(); ++v)
     for (std::uint64_t f : incidence_[v]) {
       const int k = FindHalfspace(f);
-      if (k >= 0) on_facet[k].push_back(static_cast<int>(v));
+      if (k >= 0) ++start[k + 1];
     }
-  }
+  for (std::size_t k = 0; k < nf; ++k) start[k + 1] += start[k];
+  on_all.resize(start[nf]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t v = 0; v < vertices_.size(); ++v)
+    for (std::uint64_t f : incidence_[v]) {
+      const int k = FindHalfspace(f);
+      if (k >= 0) on_all[fill[k]++] = static_cast<int>(v);
+    }
   std::vector<char> used;
   std::vector<std::pair<std::uint64_t, std::size_t>> keyed;
   std::vector<std::pair<std::size_t, std::size_t>> adjacent;
-  for (std::size_t hk = 0; hk < halfspaces_.size(); ++hk) {
+  std::vector<int> face;
+  for (std::size_t hk = 0; hk < nf; ++hk) {
     const Halfspace3<T>& h = halfspaces_[hk];
-    const std::vector<int>& on = on_facet[hk];
+    const int* on = on_all.data() + start[hk];
+    const std::size_t n_on = static_cast<std::size_t>(start[hk + 1] - start[hk]);
     // Chain the face's vertices: consecutive ones share this facet and one more (an edge); the
     // walk takes the first unused neighbour. A large face finds the neighbours of each position
     // (ascending) from the pairs (other facet, position) sorted by facet, not by O(k²) merges.
-    const bool large = on.size() > 16;
+    const bool large = n_on > 16;
     keyed.clear();
-    for (std::size_t k = 0; large && k < on.size(); ++k)
+    for (std::size_t k = 0; large && k < n_on; ++k)
       for (std::uint64_t f : incidence_[on[k]])
         if (f != h.id) keyed.push_back({f, k});
     std::sort(keyed.begin(), keyed.end());
@@ -432,13 +476,15 @@ Polytope3<T> OuterPolytope3<T>::ToPolytope() const {
       a = b;
     }
     std::sort(adjacent.begin(), adjacent.end());
-    std::vector<int> face;
-    used.assign(on.size(), 0);
+    face.clear();
+    used.assign(n_on, 0);
     std::size_t cur = 0;
-    used[0] = 1;
-    face.push_back(on[0]);
-    for (std::size_t step = 1; step < on.size(); ++step) {
-      std::size_t next = on.size();
+    if (n_on > 0) {
+      used[0] = 1;
+      face.push_back(on[0]);
+    }
+    for (std::size_t step = 1; step < n_on; ++step) {
+      std::size_t next = n_on;
       if (large) {
         auto it = std::lower_bound(adjacent.begin(), adjacent.end(), std::pair<std::size_t, std::size_t>{cur, 0});
         for (; it != adjacent.end() && it->first == cur; ++it) {
@@ -448,28 +494,73 @@ Polytope3<T> OuterPolytope3<T>::ToPolytope() const {
           }
         }
       } else {
-        for (std::size_t k = 0; k < on.size(); ++k) {
+        for (std::size_t k = 0; k < n_on; ++k) {
           if (!used[k] && SharedCount(incidence_[on[cur]], incidence_[on[k]]) >= 2) {
             next = k;
             break;
           }
         }
       }
-      if (next == on.size()) break;
+      if (next == n_on) break;
       used[next] = 1;
       face.push_back(on[next]);
       cur = next;
     }
     // Orientation: the area vector Σ (v_k − v_0) × (v_{k+1} − v_0) must point along the outward normal.
     Point newell;
-    const Point& o = vertices_[face[0]];
-    for (std::size_t k = 1; k + 1 < face.size(); ++k) {
-      newell = newell + Cross(vertices_[face[k]] - o, vertices_[face[k + 1]] - o);
+    if (!face.empty()) {
+      const Point& o = vertices_[face[0]];
+      for (std::size_t k = 1; k + 1 < face.size(); ++k) {
+        newell = newell + Cross(vertices_[face[k]] - o, vertices_[face[k + 1]] - o);
+      }
     }
     if (Dot(newell, h.normal) < T(0)) std::reverse(face.begin(), face.end());
-    out.faces.push_back(std::move(face));
+    visit(face);
   }
+}
+
+template <class T>
+Polytope3<T> OuterPolytope3<T>::ToPolytope() const {
+  Polytope3<T> out;
+  out.vertices = vertices_;
+  out.halfspaces = halfspaces_;
+  out.faces.reserve(halfspaces_.size());
+  ForEachFace([&](const std::vector<int>& face) { out.faces.emplace_back(face.begin(), face.end()); });
   return out;
+}
+
+template <class T>
+T OuterPolytope3<T>::Volume() const {
+  // PolytopeVolume(ToPolytope()) without building the copy: the same fans from vertex 0.
+  T six_volume(0);
+  if (vertices_.empty()) return six_volume;
+  const Point& o = vertices_[0];
+  ForEachFace([&](const std::vector<int>& face) {
+    for (std::size_t k = 1; k + 1 < face.size(); ++k)
+      six_volume = six_volume + Dot(vertices_[face[0]] - o, Cross(vertices_[face[k]] - o, vertices_[face[k + 1]] - o));
+  });
+  return six_volume / T(6);
+}
+
+template <class T>
+void OuterPolytope3<T>::Reset(const Point& box_min, const Point& box_max) {
+  const OuterPolytope3 fresh(box_min, box_max, options_);
+  // assign, not swap: the storage of this object's vectors is what is kept.
+  vertices_.assign(fresh.vertices_.begin(), fresh.vertices_.end());
+  mask_.assign(fresh.mask_.begin(), fresh.mask_.end());
+  halfspaces_.assign(fresh.halfspaces_.begin(), fresh.halfspaces_.end());
+  index_of_id_.assign(fresh.index_of_id_.begin(), fresh.index_of_id_.end());
+  vertex_count_.assign(fresh.vertex_count_.begin(), fresh.vertex_count_.end());
+  next_id_ = fresh.next_id_;
+  tol_ = fresh.tol_;
+  valid_options_ = fresh.valid_options_;
+  const std::size_t corners = fresh.incidence_.size();
+  while (incidence_.size() > corners) {
+    spare_.push_back(std::move(incidence_.back()));
+    incidence_.pop_back();
+  }
+  incidence_.resize(corners);
+  for (std::size_t v = 0; v < corners; ++v) incidence_[v].assign(fresh.incidence_[v].begin(), fresh.incidence_[v].end());
 }
 
 extern template class OuterPolytope3<double>;
