@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <optional>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -76,27 +75,26 @@ double DoubleArea(const Shadow& s) {
   return area;
 }
 
-// box ∩ the prisms over every shadow's inner polygon (its chords), or nothing (nullopt) when some
-// inner polygon has no area. The inner polygons grow by splitting chords, so this is rebuilt; the
-// outer polytope only gains cuts and is kept.
-std::optional<geometry::OuterPolytope3<double>> InnerIntersection(const std::vector<Shadow>& shadows, const ComBox& box,
-                                                                  double point_tol, const geometry::OuterOptions& options) {
+// *poly = box ∩ the prisms over every shadow's inner polygon (its chords); false (and *poly
+// untouched) when some inner polygon has no area. The inner polygons grow by splitting chords, so
+// this is rebuilt, into the same object to reuse its storage; the outer polytope only gains cuts.
+bool InnerIntersection(const std::vector<Shadow>& shadows, const ComBox& box, double point_tol,
+                       geometry::OuterPolytope3<double>* poly) {
   const double diagonal = (box.max() - box.min()).norm();
   for (const Shadow& s : shadows)
-    if (!s.info.unconstrained && DoubleArea(s) <= 1e-14 * diagonal * diagonal) return std::nullopt;
-  geometry::OuterPolytope3<double> poly(geometry::FromEigen<double>(box.min()), geometry::FromEigen<double>(box.max()),
-                                        options);
+    if (!s.info.unconstrained && DoubleArea(s) <= 1e-14 * diagonal * diagonal) return false;
+  poly->Reset(geometry::FromEigen<double>(box.min()), geometry::FromEigen<double>(box.max()));
   for (const Shadow& s : shadows) {
     if (s.info.unconstrained) continue;
     for (const Node& a : s.nodes) {
-      if (poly.empty()) return poly;
+      if (poly->empty()) return true;
       const Node& b = s.nodes[a.next];
       if ((b.point - a.point).norm() <= point_tol) continue;
       const Vec2 n = ChordNormal(a, b);
-      poly.Cut(geometry::FromEigen<double>(Lift(s.info, n)), n.dot(a.point));
+      poly->Cut(geometry::FromEigen<double>(Lift(s.info, n)), n.dot(a.point));
     }
   }
-  return poly;
+  return true;
 }
 
 }  // namespace
@@ -134,8 +132,10 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
   geometry::OuterPolytope3<double> outer(geometry::FromEigen<double>(box.min()), geometry::FromEigen<double>(box.max()),
                                          geometry_options);
   // outer ∩ {Lift(n)ᵀc ≤ h}: every supporting line of a shadow bounds P ∩ box.
+  bool extents_current = false;  // see tight_bound
   auto cut_outer = [&](const Shadow& s, const Vec2& n, double h) {
-    if (!outer.empty()) outer.Cut(geometry::FromEigen<double>(Lift(s.info, n)), h);
+    if (!outer.empty() && outer.Cut(geometry::FromEigen<double>(Lift(s.info, n)), h).status != geometry::CutStatus::kRedundant)
+      extents_current = false;
   };
   std::priority_queue<OpenEdge> open;
   bool empty = false, failed = false;
@@ -217,28 +217,43 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
   }
 
   // 3D volumes of the current inner and outer polytopes; the inner one is kept until a split.
-  std::optional<geometry::OuterPolytope3<double>> inner;
-  bool inner_current = false;
+  geometry::OuterPolytope3<double> inner_poly(geometry::FromEigen<double>(box.min()),
+                                              geometry::FromEigen<double>(box.max()), geometry_options);
+  bool has_inner = false, inner_current = false;
   auto volumes = [&](double* inner_volume, double* outer_volume) {
-    if (!inner_current) inner = InnerIntersection(shadows, box, point_tol, geometry_options);
+    if (!inner_current) has_inner = InnerIntersection(shadows, box, point_tol, &inner_poly);
     inner_current = true;
-    *inner_volume = !inner || inner->empty() ? 0.0 : inner->Volume();
+    *inner_volume = !has_inner || inner_poly.empty() ? 0.0 : inner_poly.Volume();
     *outer_volume = outer.empty() ? 0.0 : outer.Volume();
   };
   auto threshold = [&](double outer_volume) { return std::max(po.precision, po.relative_precision * outer_volume); };
-  // Σ_j area gap_j · ℓ_j with ℓ_j the current outer polytope's extent along w_j (≤ the box's):
-  // outer \ inner lies in ∪_j ((outer_j \ inner_j) ⊕ ℝw_j) ∩ outer.
-  auto tight_bound = [&]() {
-    double total = 0.0;
-    for (const Shadow& s : shadows) {
-      if (s.info.unconstrained || s.info.area_gap <= 0.0) continue;
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (const auto& v : outer.vertices()) {
-        const double t = s.info.axis.dot(geometry::ToEigen(v));
-        lo = std::min(lo, t);
-        hi = std::max(hi, t);
+  // Σ_j area gap_j · ℓ_j with ℓ_j the outer polytope's extent along w_j (≤ the box's):
+  // outer \ inner lies in ∪_j ((outer_j \ inner_j) ⊕ ℝw_j) ∩ outer. The extents only shrink as
+  // outer is cut, so extents measured on an earlier outer still give a valid bound; they are
+  // re-measured (one pass over outer's vertices) only when `fresh` and outer changed since.
+  std::vector<double> extents(shadows.size());
+  for (std::size_t j = 0; j < shadows.size(); ++j) extents[j] = shadows[j].extent;
+  auto tight_bound = [&](bool fresh) {
+    if (outer.empty()) return 0.0;
+    if (fresh && !extents_current) {
+      for (std::size_t j = 0; j < shadows.size(); ++j) {
+        const Shadow& s = shadows[j];
+        if (s.info.unconstrained) continue;
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const auto& v : outer.vertices()) {
+          const double t = s.info.axis.x() * v.x + s.info.axis.y() * v.y + s.info.axis.z() * v.z;
+          lo = std::min(lo, t);
+          hi = std::max(hi, t);
+        }
+        extents[j] = hi > lo ? hi - lo : 0.0;
       }
-      if (hi > lo) total += s.info.area_gap * (hi - lo);
+      extents_current = true;
+    }
+    double total = 0.0;
+    for (std::size_t j = 0; j < shadows.size(); ++j) {
+      const Shadow& s = shadows[j];
+      if (s.info.unconstrained || s.info.area_gap <= 0.0) continue;
+      total += s.info.area_gap * extents[j];
     }
     return total;
   };
@@ -268,7 +283,9 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     return open.empty();
   };
   while (!empty && !failed) {
-    gap_bound = tight_bound();
+    // Stale extents far from the goal; fresh ones near it, and every 16th step.
+    gap_bound = tight_bound(pr.iterations % 16 == 0);
+    if (gap_bound <= 32.0 * threshold(outer_volume)) gap_bound = tight_bound(true);
     if (converged(gap_bound)) break;
     if (pr.iterations >= po.max_iterations) break;
     const OpenEdge e = open.top();
@@ -301,7 +318,7 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     push_edge(e.shadow, a);
     push_edge(e.shadow, c);
   }
-  out.volume_gap_bound = std::min(gap_bound, tight_bound());
+  out.volume_gap_bound = std::min(gap_bound, tight_bound(true));
   pr.support_ms = support_ms;
 
   if (empty) {
@@ -310,8 +327,8 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
   } else if (failed) {
     pr.status = ProjectionStatus::kNumericalFailure;
   } else {
-    if (!inner_current) inner = InnerIntersection(shadows, box, point_tol, geometry_options);
-    pr.inner = !inner || inner->empty() ? geometry::Polytope3d{} : inner->ToPolytope();
+    if (!inner_current) has_inner = InnerIntersection(shadows, box, point_tol, &inner_poly);
+    pr.inner = !has_inner || inner_poly.empty() ? geometry::Polytope3d{} : inner_poly.ToPolytope();
     pr.outer = outer.empty() ? geometry::Polytope3d{} : outer.ToPolytope();
     pr.inner_volume = pr.inner.empty() ? 0.0 : geometry::PolytopeVolume(pr.inner);
     pr.outer_volume = pr.outer.empty() ? 0.0 : geometry::PolytopeVolume(pr.outer);
