@@ -35,7 +35,7 @@ double Violation(const geometry::Polytope3d& p, const geometry::Vec3d& c) {
   return worst;
 }
 
-TEST(ExactPolyhedron, EXP_001_EXP_002_FlatSquareIsRecoveredExactlyByEveryLoopAndPath) {
+TEST(ExactPolyhedron, EXP_001_EXP_002_EXP_005_FlatSquareIsRecoveredExactlyByEveryLoopAndPath) {
   // A polytope: with precision 0 the exact projection ends with I = O = S, gap exactly 0.
   const Scenario s = FlatSquare(0.1, 10.0, 0.5, kLo, kHi);
   const double k = 0.5 / 9.81;
@@ -43,9 +43,9 @@ TEST(ExactPolyhedron, EXP_001_EXP_002_FlatSquareIsRecoveredExactlyByEveryLoopAnd
   std::string reference_volume;
   for (ExactLoop loop : {ExactLoop::kFloatingCertified, ExactLoop::kExact}) {
     for (ExactSupportPath path : {ExactSupportPath::kCertified, ExactSupportPath::kExactSimplex}) {
-      ExactPolyhedronOptions o = Options(0.0, loop, path);
-      o.short_coordinates = false;  // the exact support points and values (EXP-005)
-      const ExactPolyhedron r = ComputeExactPolyhedron(s, 0, o);
+      // Precision 0: the exact support points and values even with short_coordinates (EXP-005).
+      const ExactPolyhedron r = ComputeExactPolyhedron(s, 0, Options(0.0, loop, path));
+      EXPECT_EQ(r.rounded_inner_points, 0);
       SCOPED_TRACE(std::string(ToString(loop)) + " " + ToString(path));
       ASSERT_EQ(r.status, ProjectionStatus::kOk) << r.message;
       EXPECT_EQ(r.gap_volume, "0");

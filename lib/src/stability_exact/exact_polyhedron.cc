@@ -270,11 +270,14 @@ ExactPolyhedron ComputeExactPolyhedron(const Scenario& scenario, std::size_t sta
     };
     const ProjectionResult<double> p = RecursiveProjection<double>(floating_oracle, box_min_d, box_max_d, options.projection);
     const auto t0 = Clock::now();
+    // At precision 0 the loop is asked for I = O = S: the exact support points and values (EXP-005).
+    const bool short_coordinates = options.short_coordinates && (options.projection.precision > 0.0 ||
+                                                                 options.projection.relative_precision > 0.0);
     Q inner_volume(0), outer_volume(0);
     if (p.status != ProjectionStatus::kEmpty && p.status != ProjectionStatus::kInvalidOptions) {
       geometry::OuterPolytope3<Q> outer(box_min, box_max);
       std::int64_t tag = 0;
-      for (const auto& [d, h] : cuts) outer.Cut(d, options.short_coordinates ? RoundUp(h) : h, tag++);
+      for (const auto& [d, h] : cuts) outer.Cut(d, short_coordinates ? RoundUp(h) : h, tag++);
       result.outer = Export(outer.ToPolytope(), &outer_volume);
     }
     ProjectionResult<Q> exact;
@@ -283,7 +286,7 @@ ExactPolyhedron ComputeExactPolyhedron(const Scenario& scenario, std::size_t sta
     if (p.status == ProjectionStatus::kOk || p.status == ProjectionStatus::kIterationLimit ||
         p.status == ProjectionStatus::kNumericalFailure) {
       geometry::ConvexHull3<Q> hull;
-      if (options.short_coordinates) points = ShortInnerPoints(oracle.model(), points, &result.rounded_inner_points);
+      if (short_coordinates) points = ShortInnerPoints(oracle.model(), points, &result.rounded_inner_points);
       if (hull.Build(points) == geometry::HullStatus::kOk) {
         result.inner = Export(hull.ToPolytope(), &inner_volume);
       } else if (p.status != ProjectionStatus::kNumericalFailure) {

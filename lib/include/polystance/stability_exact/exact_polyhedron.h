@@ -54,8 +54,8 @@ struct ExactPolyhedronOptions {
   /// double roundings of the exact support points pulled by 1e−9 towards their centroid, each
   /// proved in S by the exact membership LP (else the exact point), and cuts whose offsets are the
   /// exact support values rounded up to doubles. Still exactly I ⊆ S ⊆ O, at a fraction of the
-  /// exact-geometry cost; false keeps the exact support points and values (I = O = S exactly for
-  /// a polytope at precision 0).
+  /// exact-geometry cost. Only with a positive precision or relative precision: at precision 0
+  /// (I = O = S exactly for a polytope), or when false, the exact support points and values.
   bool short_coordinates = true;
   /// Cap on exact simplex iterations per query (a query over the cap fails: status numerical_failure).
   int max_exact_iterations = 100000;
