@@ -3,7 +3,8 @@
 // [--measure support-gap|uncertainty-volume] [--mesh FILE.off|.ply|.obj]` (DESIGN.md §8, spec/cli.md
 // CLI-005): the robust CoM polyhedron of a stance (all stances when --stance is omitted), inner and
 // outer approximations; with cwc both are the polyhedron of the contact-wrench-cone method
-// (spec/cwc.md); with exact arithmetic the exact polyhedron (spec/exact_polyhedron.md).
+// (spec/cwc.md); with exact arithmetic the exact polyhedron (spec/exact_polyhedron.md), or the
+// exact CWC polyhedron with --method cwc (CWC-007).
 #include <iostream>
 #include <memory>
 
@@ -12,6 +13,7 @@
 #include "polystance/geometry/mesh_io.h"
 #include "polystance/stability/cwc.h"
 #include "polystance/stability/robust_polyhedron.h"
+#include "polystance/stability_exact/exact_cwc.h"
 #include "polystance/stability_exact/exact_polyhedron.h"
 
 namespace polystance::cli {
@@ -60,10 +62,12 @@ nlohmann::json ResultJson(const RobustPolyhedron& r, const PolyhedronOptions& o)
           {"affine_dimension", p.affine_dimension}};
 }
 
-// The CWC polyhedron is exact: inner = outer, zero gap (CLI-005, spec/cwc.md).
-nlohmann::json CwcJson(const CwcPolyhedron& r, const PolyhedronOptions& o) {
+// The CWC polyhedron is exact: inner = outer, zero gap (CLI-005, spec/cwc.md). R is
+// CwcPolyhedron or ExactCwcPolyhedron; `polytope` its (rounded) polytope.
+template <class R>
+nlohmann::json CwcJson(const R& r, const geometry::Polytope3d& polytope_d, double volume, const PolyhedronOptions& o) {
   const bool ok = r.status == CwcStatus::kOk;
-  const nlohmann::json polytope = PolytopeJson(r.polytope, r.volume);
+  const nlohmann::json polytope = PolytopeJson(polytope_d, volume);
   return {{"status", ToString(r.status)},
           {"message", r.message},
           {"stance", r.stance},
@@ -77,13 +81,21 @@ nlohmann::json CwcJson(const CwcPolyhedron& r, const PolyhedronOptions& o) {
           {"outer", polytope},
           {"gap", {{"volume", 0.0}, {"hausdorff", 0.0}}},
           {"affine_dimension", ok ? nlohmann::json(3) : nlohmann::json(nullptr)},
-          {"cwc", {{"generators", r.cwc_generators}, {"facets", r.cwc_facets}, {"equalities", r.cwc_equalities},
-                   {"candidate_halfspaces", r.candidate_halfspaces}, {"dd_time_ms", r.dd_time_ms},
-                   {"intersection_time_ms", r.intersection_time_ms}}}};
+          {"cwc", {{"generators", r.cwc_generators}, {"lifted_coordinates", r.lifted_coordinates},
+                   {"facets", r.cwc_facets}, {"equalities", r.cwc_equalities},
+                   {"candidate_halfspaces", r.candidate_halfspaces}, {"dd_max_rays", r.dd.max_intermediate_rays},
+                   {"dd_time_ms", r.dd_time_ms}, {"intersection_time_ms", r.intersection_time_ms}}}};
 }
 
 nlohmann::json ExactPolytopeJson(const ExactPolytope& p) {
   return {{"vertices", p.vertices}, {"halfspaces", p.halfspaces}, {"volume", p.volume}};
+}
+
+// The exact CWC: the rounded values as for double, the exact ones under `exact` (CLI-005).
+nlohmann::json ExactCwcJson(const ExactCwcPolyhedron& r, const PolyhedronOptions& o) {
+  nlohmann::json out = CwcJson(r, r.polytope.rounded, r.polytope.volume_value, o);
+  out["exact"] = {{"polytope", ExactPolytopeJson(r.polytope)}, {"halfspaces", r.halfspaces}};
+  return out;
 }
 
 // Doubles as for double arithmetic (nearest to the exact values), the exact values under `exact`.
@@ -125,8 +137,8 @@ int RunPolyhedron(const PolyhedronOptions& o) {
     std::cerr << "--arithmetic: '" << o.arithmetic << "' is not available (available: double, exact)\n";
     return kExitUsage;
   }
-  if (o.arithmetic == "exact" && o.method != "projection") {
-    std::cerr << "--arithmetic: exact is available with --method projection only, not '" << o.method << "'\n";
+  if (o.arithmetic == "exact" && o.method == "prisms") {
+    std::cerr << "--arithmetic: exact is available with --method projection or cwc, not '" << o.method << "'\n";
     return kExitUsage;
   }
   auto scenario = LoadScenarioArgument(o.scenario);
@@ -161,46 +173,43 @@ int RunPolyhedron(const PolyhedronOptions& o) {
   exact_options.projection = options.projection;
   exact_options.loop = o.exact_loop == "exact" ? ExactLoop::kExact : ExactLoop::kFloatingCertified;
   nlohmann::json all = nlohmann::json::array();
+  // The polyhedron --mesh writes, or a note why there is none.
+  auto write_mesh = [&](const geometry::Polytope3d& polytope, const char* what, const std::string& status) {
+    if (o.mesh.empty()) return true;
+    if (polytope.empty()) {
+      std::cerr << "--mesh: no " << what << " to write (status " << status << ")\n";
+    } else if (!geometry::WriteMeshFile(o.mesh, polytope, &why)) {
+      std::cerr << "--mesh: " << why << "\n";
+      return false;
+    }
+    return true;
+  };
   for (std::size_t index : stances) {
-    if (o.arithmetic == "exact") {
-      const ExactPolyhedron r = ComputeExactPolyhedron(*scenario, index, exact_options);
+    if (o.method == "cwc" && o.arithmetic == "exact") {
+      const ExactCwcPolyhedron r = ComputeExactCwcPolyhedron(*scenario, index);
       if (o.format == Format::kText) std::cout << r.BriefReport() << "\n";
-      all.push_back(ExactJson(r, o));
-      if (!o.mesh.empty()) {
-        if (r.inner.rounded.empty()) {
-          std::cerr << "--mesh: no inner polyhedron to write (status " << ToString(r.status) << ")\n";
-        } else if (!geometry::WriteMeshFile(o.mesh, r.inner.rounded, &why)) {
-          std::cerr << "--mesh: " << why << "\n";
-          return kExitUsage;
-        }
-      }
+      all.push_back(ExactCwcJson(r, o));
+      if (!write_mesh(r.polytope.rounded, "polyhedron", ToString(r.status))) return kExitUsage;
       continue;
     }
     if (o.method == "cwc") {
       const CwcPolyhedron r = ComputeCwcPolyhedron(*scenario, index);
       if (o.format == Format::kText) std::cout << r.BriefReport() << "\n";
-      all.push_back(CwcJson(r, o));
-      if (!o.mesh.empty()) {
-        if (r.polytope.empty()) {
-          std::cerr << "--mesh: no polyhedron to write (status " << ToString(r.status) << ")\n";
-        } else if (!geometry::WriteMeshFile(o.mesh, r.polytope, &why)) {
-          std::cerr << "--mesh: " << why << "\n";
-          return kExitUsage;
-        }
-      }
+      all.push_back(CwcJson(r, r.polytope, r.volume, o));
+      if (!write_mesh(r.polytope, "polyhedron", ToString(r.status))) return kExitUsage;
+      continue;
+    }
+    if (o.arithmetic == "exact") {
+      const ExactPolyhedron r = ComputeExactPolyhedron(*scenario, index, exact_options);
+      if (o.format == Format::kText) std::cout << r.BriefReport() << "\n";
+      all.push_back(ExactJson(r, o));
+      if (!write_mesh(r.inner.rounded, "inner polyhedron", ToString(r.status))) return kExitUsage;
       continue;
     }
     const RobustPolyhedron r = ComputeRobustPolyhedron(*scenario, index, options);
     if (o.format == Format::kText) std::cout << r.BriefReport() << "\n";
     all.push_back(ResultJson(r, o));
-    if (!o.mesh.empty()) {
-      if (r.projection.inner.empty()) {
-        std::cerr << "--mesh: no inner polyhedron to write (status " << ToString(r.status()) << ")\n";
-      } else if (!geometry::WriteMeshFile(o.mesh, r.projection.inner, &why)) {
-        std::cerr << "--mesh: " << why << "\n";
-        return kExitUsage;
-      }
-    }
+    if (!write_mesh(r.projection.inner, "inner polyhedron", ToString(r.status()))) return kExitUsage;
   }
   if (o.format == Format::kJson) PrintJson(stances.size() == 1 ? all[0] : nlohmann::json{{"scenario", scenario->name}, {"polyhedra", all}});
   return kExitOk;
@@ -213,7 +222,7 @@ const bool kRegistered = RegisterCommand({"polyhedron", "Robust CoM polyhedron o
   app.add_option("--precision", o->precision, "Stop when vol(outer) - vol(inner) <= EPS [m^3]")->capture_default_str();
   app.add_option("--max-iterations", o->max_iterations, "Cap on support LPs after the initial six")->capture_default_str();
   app.add_option("--method", o->method, "projection (recursive projection), prisms (one prism per vertex of G by 2D projection) or cwc (contact wrench cone)")->capture_default_str();
-  app.add_option("--arithmetic", o->arithmetic, "double, or exact (GMP rationals; with --method projection)")->capture_default_str();
+  app.add_option("--arithmetic", o->arithmetic, "double, or exact (GMP rationals; with --method projection or cwc)")->capture_default_str();
   app.add_option("--exact-loop", o->exact_loop, "With exact arithmetic: floating (floating directions, exact answers and polytopes) or exact (the whole projection in rationals)")
       ->check(CLI::IsMember({"floating", "exact"}))->capture_default_str();
   app.add_option("--measure", o->measure, "Next facet by support-gap or uncertainty-volume")

@@ -187,9 +187,6 @@ TEST(Cli, CLI_005_PolyhedronJsonMeshAndErrors) {
   EXPECT_EQ(cwc_out["gap"]["volume"].get<double>(), 0.0);
   EXPECT_EQ(cwc_out["gap"]["hausdorff"].get<double>(), 0.0);
   EXPECT_GT(cwc_out["cwc"]["facets"].get<int>(), 0);
-  const CliRun bounded = Polystance("polyhedron sample:wall_push --stance push --method cwc");
-  EXPECT_EQ(bounded.status, 0) << bounded.err;  // a known limitation is an outcome, not an error
-  EXPECT_EQ(nlohmann::json::parse(bounded.out)["status"], "unsupported_force_bounds");
   const CliRun prisms = Polystance("polyhedron sample:wall_push --stance push --method prisms --precision 1e-3");
   ASSERT_EQ(prisms.status, 0) << prisms.err;
   const auto prisms_out = nlohmann::json::parse(prisms.out);

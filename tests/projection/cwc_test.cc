@@ -9,14 +9,17 @@
 #include "polystance/core/scenario_io.h"
 #include "polystance/geometry/hausdorff.h"
 #include "polystance/stability/cwc.h"
+#include "polystance/stability/prism_polyhedron.h"
 #include "polystance/stability/robust_lp.h"
 #include "polystance/stability/robust_model.h"
 #include "polystance/stability/robust_polyhedron.h"
+#include "polystance/testing/random_stances.h"
 #include "polystance/testing/scenario_builders.h"
 
 namespace polystance {
 namespace {
 
+using testing::BoundedSquare;
 using testing::FlatSquare;
 using testing::Sample;
 
@@ -196,18 +199,92 @@ TEST(Cwc, CWC_004_EmptyAndDegenerate) {
   EXPECT_EQ(ComputeCwcPolyhedron(prism, 0, bad).status, CwcStatus::kInvalidOptions);
 }
 
-TEST(Cwc, CWC_005_ForceBoundsAreUnsupported) {
-  for (const std::string name : {"wall_push", "stairs_handrail"}) {
-    const Scenario s = Sample(name);
+// CWC-006: the square with G = {0} and fmin = f0, fmax = W/2 − f0 on every corner is the vertical
+// prism over the diamond |c_x| + |c_y| ≤ ρ = h (1 − 4 f0 / W).
+TEST(Cwc, CWC_006_ForceBoundedSquareIsTheDiamondPrism) {
+  const double h = 0.2, z0 = 0.1, z1 = 1.3;
+  for (double f0 : {0.0, 40.0}) {
+    const Scenario s = BoundedSquare(h, f0, Vec3(-1, -1, z0), Vec3(1, 1, z1));
+    const double rho = h * (1 - 4 * f0 / (s.mass * 9.81));
     const CwcPolyhedron r = ComputeCwcPolyhedron(s, 0);
-    EXPECT_EQ(r.status, CwcStatus::kUnsupportedForceBounds) << name;
-    EXPECT_STREQ(ToString(r.status), "unsupported_force_bounds");
-    EXPECT_TRUE(r.polytope.empty());
+    ASSERT_EQ(r.status, CwcStatus::kOk) << r.message;
+    EXPECT_EQ(r.lifted_coordinates, 4);
+    // fmin = 0: one vertex 0 and k vertices fmax·g per corner; fmin > 0: 2k per corner.
+    EXPECT_EQ(r.cwc_generators, 4 * (f0 > 0 ? 2 * s.friction_sides : 1 + s.friction_sides));
+    ASSERT_EQ(r.polytope.vertices.size(), 8u) << r.BriefReport();
+    for (double z : {z0, z1})
+      for (const Vec3& e : {Vec3(rho, 0, z), Vec3(-rho, 0, z), Vec3(0, rho, z), Vec3(0, -rho, z)}) {
+        double nearest = INFINITY;
+        for (const auto& v : r.polytope.vertices) nearest = std::min(nearest, (geometry::ToEigen(v) - e).norm());
+        EXPECT_LE(nearest, 1e-9) << f0 << ": " << e.transpose();
+      }
+    EXPECT_NEAR(r.volume, 2 * rho * rho * (z1 - z0), 1e-10);
+    ASSERT_EQ(r.halfspaces.size(), 4u);
+    for (const auto& hs : r.halfspaces) {
+      EXPECT_NEAR(std::abs(hs.normal.x), std::sqrt(0.5), 1e-9);
+      EXPECT_NEAR(hs.offset, rho * std::sqrt(0.5), 1e-9);
+    }
+    EXPECT_TRUE(r.touches_box);
   }
-  // A positive fmin alone also makes the wrench set a non-cone.
-  Scenario s = FlatSquare(0.1, 1.0, 0.5, Vec3(-1, -1, 0.1), Vec3(1, 1, 1));
-  s.stances[0].contacts[0] = Contact::Point("c0", Vec3(-0.1, -0.1, 0), Mat3::Identity(), 1.0, NormalForceBounds{1.0, INFINITY});
-  EXPECT_EQ(ComputeCwcPolyhedron(s, 0).status, CwcStatus::kUnsupportedForceBounds);
+  // Without the bounds the same stance gives the whole support square (W a cone: no lifting).
+  Scenario free = BoundedSquare(h, 0.0, Vec3(-1, -1, z0), Vec3(1, 1, z1));
+  for (auto& c : free.stances[0].contacts) c = Contact::Point(c.name(), c.position(), Mat3::Identity(), 0.7);
+  const CwcPolyhedron square = ComputeCwcPolyhedron(free, 0);
+  ASSERT_EQ(square.status, CwcStatus::kOk) << square.message;
+  EXPECT_EQ(square.lifted_coordinates, 0);
+  EXPECT_NEAR(square.volume, 4 * h * h * (z1 - z0), 1e-10);
+  // A required force beyond Σ fmax: no robust CoM (the force part of W excludes it).
+  Scenario heavy = BoundedSquare(h, 0.0, Vec3(-1, -1, z0), Vec3(1, 1, z1));
+  heavy.mass *= 2.5;
+  EXPECT_EQ(ComputeCwcPolyhedron(heavy, 0).status, CwcStatus::kEmpty);
+}
+
+TEST(Cwc, CWC_006_RayCapGivesNumericalFailure) {
+  CwcOptions small;
+  small.dd.max_rays = 20;
+  const CwcPolyhedron r = ComputeCwcPolyhedron(Sample("wall_push"), 0, small);
+  EXPECT_EQ(r.status, CwcStatus::kNumericalFailure);
+  EXPECT_NE(r.message.find("max_rays"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.polytope.empty());
+}
+
+// CWC-008: force-bounded stances against the projection run to completion (CWC-003's bound) and
+// the prisms; every vertex robust by the membership LP.
+TEST(Cwc, CWC_008_ForceBoundsAgreeWithProjectionAndPrisms) {
+  // wall_push with 8-sided cones (m = 4 in R^10 still): its 16 sides take ~30 s in release, measured
+  // by bench/cwc_bench instead.
+  Scenario wall = Sample("wall_push");
+  wall.friction_sides = 8;
+  ASSERT_TRUE(ExpectAgreement(wall, 0, "wall_push"));
+  const CwcPolyhedron c = ComputeCwcPolyhedron(wall, 0);
+  const PrismPolyhedron prisms = ComputePrismPolyhedron(wall, 0, Exact());
+  ASSERT_EQ(prisms.polyhedron.status(), ProjectionStatus::kOk);
+  EXPECT_LE(geometry::Hausdorff(c.polytope, prisms.polyhedron.projection.inner).distance,
+            prisms.polyhedron.hausdorff + 1e-6 * BoxDiagonal(wall));
+  RobustLp lp(RobustModel(wall, wall.stances[0]));
+  for (const auto& v : c.polytope.vertices) EXPECT_TRUE(lp.Check(geometry::ToEigen(v), false).robust);
+  // The samples' hand contacts (fmax; a bilateral handrail in stairs_handrail), stances with at most
+  // 4 bounded points (6 take 8–20 s each in release: bench/cwc_bench).
+  for (const std::string name : {"ridge", "stairs_handrail"}) {
+    const Scenario s = Sample(name);
+    for (std::size_t i = 0; i < s.stances.size(); ++i) {
+      if (RobustModel(s, s.stances[i]).bounded_points().size() > 4) continue;
+      ExpectAgreement(s, i, name + " " + s.stances[i].name);
+    }
+  }
+  // Random stances with bounds (points and surfaces, fmax and fmin), ≤ 3 contacts and 6 cone sides,
+  // at most 5 bounded points (a bounded surface has 4), to stay quick.
+  std::mt19937 rng(23);
+  int compared = 0, bounded = 0;
+  for (int t = 0; t < 30; ++t) {
+    const Scenario s = testing::TrimmedStance(testing::RandomStanceScenario(rng), 3, 6, 6, false);
+    const RobustModel model(s, s.stances[0]);
+    if (model.bounded_points().empty() || model.bounded_points().size() > 5) continue;
+    ++bounded;
+    compared += ExpectAgreement(s, 0, "random bounded " + std::to_string(t));
+  }
+  EXPECT_GE(bounded, 10);
+  EXPECT_GE(compared, 5);
 }
 
 }  // namespace

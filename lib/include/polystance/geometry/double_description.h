@@ -271,6 +271,7 @@ class DoubleDescription {
     }
     const int need = d_ - static_cast<int>(lines_.size()) - 2;
     common_.resize(words_);
+    BuildIncidence(index);
     int total = kept;
     for (int p : plus_) {
       const std::uint64_t* zp = &zero_[p * words_];
@@ -283,8 +284,23 @@ class DoubleDescription {
         }
         if (count < need) continue;
         ++summary->candidate_pairs;
+        // A ray t with Z(p) ∩ Z(n) ⊆ Z(t) is tight on every constraint of the intersection, so
+        // only the rays tight on its rarest constraint need the subset test (the same answer as
+        // scanning every ray).
+        int rarest = -1;
+        for (int w = 0; w < words_; ++w) {
+          for (std::uint64_t bits = common_[w]; bits != 0; bits &= bits - 1) {
+            const int c = w * 64 + std::countr_zero(bits);
+            if (rarest < 0 || incidence_begin_[c + 1] - incidence_begin_[c] <
+                                  incidence_begin_[rarest + 1] - incidence_begin_[rarest])
+              rarest = c;
+          }
+        }
         bool adjacent = true;
-        for (int t = 0; t < num_rays_ && adjacent; ++t) {
+        const int from = rarest < 0 ? 0 : incidence_begin_[rarest];
+        const int to = rarest < 0 ? num_rays_ : incidence_begin_[rarest + 1];
+        for (int at = from; at < to && adjacent; ++at) {
+          const int t = rarest < 0 ? at : incidence_[at];
           if (t == p || t == n) continue;
           const std::uint64_t* zt = &zero_[t * words_];
           bool subset = true;
@@ -313,6 +329,30 @@ class DoubleDescription {
     return true;
   }
 
+  // incidence_[incidence_begin_[c] .. incidence_begin_[c + 1]) lists the rays tight on inequality
+  // c < `count` (ascending), from zero_.
+  void BuildIncidence(int count) {
+    incidence_begin_.assign(count + 2, 0);
+    for (int r = 0; r < num_rays_; ++r) {
+      const std::uint64_t* z = &zero_[r * words_];
+      for (int w = 0; w < words_; ++w)
+        for (std::uint64_t bits = z[w]; bits != 0; bits &= bits - 1) {
+          const int c = w * 64 + std::countr_zero(bits);
+          if (c < count) ++incidence_begin_[c + 2];
+        }
+    }
+    for (int c = 0; c < count; ++c) incidence_begin_[c + 2] += incidence_begin_[c + 1];
+    incidence_.resize(incidence_begin_[count + 1]);
+    for (int r = 0; r < num_rays_; ++r) {
+      const std::uint64_t* z = &zero_[r * words_];
+      for (int w = 0; w < words_; ++w)
+        for (std::uint64_t bits = z[w]; bits != 0; bits &= bits - 1) {
+          const int c = w * 64 + std::countr_zero(bits);
+          if (c < count) incidence_[incidence_begin_[c + 1]++] = r;
+        }
+    }
+  }
+
   int d_;
   DdOptions options_;
   int words_ = 1;
@@ -325,6 +365,7 @@ class DoubleDescription {
   std::vector<int> sign_, plus_, minus_;
   std::vector<T> new_ray_;
   std::vector<std::uint64_t> new_zero_, common_;
+  std::vector<int> incidence_begin_, incidence_;
 };
 
 template <class T>

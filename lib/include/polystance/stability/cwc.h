@@ -6,6 +6,9 @@
 /// H_f w_f + H_τ w_τ ≤ 0 (and equalities) by double description; then
 /// P = ∩_j {c : H_f w_j + H_τ (c' × w_j) ≤ 0} ∩ box with c' = (c − o)/L. Since
 /// h_τᵀ(c' × w) = (w × h_τ)ᵀ c' (c × w = −[w]× c), each row is a halfspace in c.
+/// With force bounds (fmin > 0 or fmax < ∞ on m points) W is a Minkowski sum of polytopes and
+/// cones, lifted to a cone in R^{6+m} (CWC-005): rows become H_f w + H_τ w_τ ≤ β. The algorithm is
+/// stability/cwc_core.h, over double here and over rationals in stability_exact/exact_cwc.h.
 
 #include <string>
 #include <vector>
@@ -21,12 +24,11 @@ enum class CwcStatus {
   kOk,                      ///< P ∩ box is full-dimensional (touches_box says if the box cuts it)
   kEmpty,                   ///< no robust CoM in the box, even with the offsets relaxed by δ
   kDegenerate,              ///< P ∩ box is flat: empty as given, non-empty with offsets relaxed by δ
-  kUnsupportedForceBounds,  ///< some point has fmin > 0 or fmax < ∞: W is not a cone (CWC-005)
-  kNumericalFailure,        ///< the double description failed (too many rays)
+  kNumericalFailure,        ///< the double description failed (over dd.max_rays: the message says so)
   kInvalidOptions,          ///< CwcOptions::Validate failed
 };
 
-/// snake_case name: "ok", "empty", "degenerate", "unsupported_force_bounds", …
+/// snake_case name: "ok", "empty", "degenerate", "numerical_failure", …
 const char* ToString(CwcStatus status);
 
 struct CwcOptions {
@@ -41,7 +43,8 @@ struct CwcPolyhedron {
   CwcStatus status = CwcStatus::kNotRun;
   std::string message = "ComputeCwcPolyhedron was not called.";
   std::string stance;
-  int cwc_generators = 0;   ///< (g_ik, r_i × g_ik) fed to the double description
+  int cwc_generators = 0;   ///< generators of the (lifted) cone fed to the double description
+  int lifted_coordinates = 0;  ///< m: points with fmin > 0 or fmax < ∞, one lifted coordinate each
   int cwc_facets = 0;       ///< inequalities of W's face form
   int cwc_equalities = 0;   ///< equalities (W not full-dimensional)
   int candidate_halfspaces = 0;  ///< rows (facet, vertex of G) with a non-zero normal in c

@@ -43,6 +43,22 @@ inline Scenario RandomStanceScenario(std::mt19937& rng) {
   return s;
 }
 
+/// `s` cut down for the exact paths: its first `contacts` contacts, `sides` cone generators, the
+/// first `vertices` vertices of G; with `points_only` every surface becomes a point contact at its
+/// centre (same frame, μ and bounds: one lifted coordinate per bounded contact in the CWC, not four).
+inline Scenario TrimmedStance(Scenario s, std::size_t contacts, int sides, std::size_t vertices, bool points_only) {
+  s.friction_sides = sides;
+  auto& list = s.stances[0].contacts;
+  if (list.size() > contacts) list.erase(list.begin() + static_cast<std::ptrdiff_t>(contacts), list.end());
+  if (points_only)
+    for (Contact& c : list)
+      if (c.type() == ContactType::kSurface) c = Contact::Point(c.name(), c.position(), c.frame(), c.friction(), c.bounds());
+  const auto& g = s.acceleration_polytope.vertices();
+  if (g.size() > vertices)
+    s.acceleration_polytope = AccelerationPolytope(std::vector<Vec3>(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(vertices)));
+  return s;
+}
+
 /// `count` scenarios from a generator seeded with `seed`.
 inline std::vector<Scenario> RandomStanceScenarios(unsigned seed, int count) {
   std::mt19937 rng(seed);

@@ -27,4 +27,19 @@ inline Scenario FlatSquare(double h, double mu, double a, const Vec3& box_min, c
   return s;
 }
 
+/// FlatSquare(h, 0.7, 0, box) with G = {0}, mass m, gravity (0, 0, −g) and normal-force bounds
+/// fmin = f0, fmax = W/2 − f0 on every corner (W = m g): P is the vertical prism over
+/// |c_x| + |c_y| ≤ h (1 − 4 f0 / W) (CWC-006). With W, f0 powers of two the LP data are exact.
+inline Scenario BoundedSquare(double h, double f0, const Vec3& box_min, const Vec3& box_max, double mass = 58.0,
+                              double g = 9.81) {
+  Scenario s = FlatSquare(h, 0.7, 0.0, box_min, box_max);
+  s.acceleration_polytope = AccelerationPolytope({Vec3::Zero()});
+  s.mass = mass;
+  s.gravity = Vec3(0, 0, -g);
+  const double weight = mass * g;
+  for (auto& c : s.stances[0].contacts)
+    c = Contact::Point(c.name(), c.position(), Mat3::Identity(), 0.7, NormalForceBounds{f0, weight / 2 - f0});
+  return s;
+}
+
 }  // namespace polystance::testing
