@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "polystance/core/scenario_io.h"
+#include "polystance/geometry/polytope_3.h"
 
 namespace polystance::cli {
 
@@ -42,6 +43,10 @@ std::optional<Scenario> LoadScenarioArgument(const std::string& argument);
 /// The index of stance `name` in `scenario`; otherwise prints `--stance: no stance called …` with
 /// the known names on stderr and returns nullopt (the caller exits with kExitUsage).
 std::optional<std::size_t> StanceArgument(const Scenario& scenario, const std::string& name);
+
+/// A polytope as JSON (DESIGN.md §8): vertices, faces, halfspaces [nx, ny, nz, b] (nᵀc ≤ b),
+/// box_halfspaces (indices of the CoM-box faces) and volume — what `verify` reads back.
+nlohmann::json PolytopeJson(const geometry::Polytope3d& polytope, double volume);
 
 /// Prints `document` to stdout, pretty, with a trailing newline.
 void PrintJson(const nlohmann::json& document);

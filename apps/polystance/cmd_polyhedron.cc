@@ -32,19 +32,6 @@ struct PolyhedronOptions {
   Format format = Format::kJson;
 };
 
-nlohmann::json PolytopeJson(const geometry::Polytope3d& p, double volume) {
-  nlohmann::json vertices = nlohmann::json::array(), halfspaces = nlohmann::json::array(),
-                 from_box = nlohmann::json::array();
-  for (const auto& v : p.vertices) vertices.push_back({v.x, v.y, v.z});
-  for (std::size_t k = 0; k < p.halfspaces.size(); ++k) {
-    const auto& h = p.halfspaces[k];
-    halfspaces.push_back({h.normal.x, h.normal.y, h.normal.z, h.offset});
-    if (h.origin == geometry::HalfspaceOrigin::kBox) from_box.push_back(k);
-  }
-  return {{"vertices", vertices}, {"faces", p.faces}, {"halfspaces", halfspaces}, {"box_halfspaces", from_box},
-          {"volume", volume}};
-}
-
 nlohmann::json ResultJson(const RobustPolyhedron& r, const PolyhedronOptions& o) {
   const auto& p = r.projection;
   return {{"status", ToString(p.status)},

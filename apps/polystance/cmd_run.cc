@@ -51,12 +51,11 @@ std::vector<RobustPolyhedron> RunPolyhedra(const Scenario& scenario, double prec
     const auto& p = r.projection;
     std::printf("  %-22s %-18s %8zu %10.5f %10.2e %9.2e %5d %9.2f\n", r.stance.c_str(), ToString(p.status),
                 p.inner.vertices.size(), p.inner_volume, p.gap_volume, r.hausdorff, p.support_queries, r.time_ms);
-    nlohmann::json vertices = nlohmann::json::array(), halfspaces = nlohmann::json::array();
-    for (const auto& v : p.inner.vertices) vertices.push_back({v.x, v.y, v.z});
-    for (const auto& h : p.inner.halfspaces) halfspaces.push_back({h.normal.x, h.normal.y, h.normal.z, h.offset});
+    // Inner and outer, so that `polystance verify polyhedra.json SCENARIO` can certify the file.
     all.push_back({{"stance", r.stance}, {"status", ToString(p.status)},
-                   {"inner", {{"vertices", vertices}, {"halfspaces", halfspaces}, {"volume", p.inner_volume}}},
-                   {"outer_volume", p.outer_volume}, {"gap", {{"volume", p.gap_volume}, {"hausdorff", r.hausdorff}}},
+                   {"inner", PolytopeJson(p.inner, p.inner_volume)},
+                   {"outer", PolytopeJson(p.outer, p.outer_volume)},
+                   {"gap", {{"volume", p.gap_volume}, {"hausdorff", r.hausdorff}}},
                    {"lp_solves", p.support_queries}, {"time_ms", r.time_ms}});
     std::string error;
     if (!p.inner.empty() &&

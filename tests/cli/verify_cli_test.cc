@@ -51,6 +51,20 @@ TEST(VerifyCli, CLI_020_FloatingResultIsCertifiedSingleAndAllStances) {
   EXPECT_FALSE(with["polyhedra"][0]["witnesses"].empty());
 }
 
+// `run` writes inner and outer polyhedra, so its polyhedra.json is a verifiable result file.
+TEST(VerifyCli, CLI_003_CLI_020_RunPolyhedraFileIsCertified) {
+  const auto dir = std::filesystem::temp_directory_path() / ("polystance_verify_run_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const CliRun run = Polystance("run sample:flat_square --output " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const CliRun verify = Polystance("verify " + (dir / "polyhedra.json").string() + " sample:flat_square");
+  EXPECT_EQ(verify.status, 0) << verify.out << verify.err;
+  const auto report = nlohmann::json::parse(verify.out);
+  EXPECT_EQ(report["certified"], true);
+  EXPECT_GT(report["checked"]["outer_halfspaces"].get<int>(), 0);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(VerifyCli, CLI_020_TamperedVertexIsNotCertifiedAndNamed) {
   nlohmann::json result = Polyhedron("sample:flat_square");
   // Push vertex 2 far out along its direction from the centroid: outside P and the outer polytope.
