@@ -32,7 +32,14 @@ enum class CwcStatus {
 const char* ToString(CwcStatus status);
 
 struct CwcOptions {
-  geometry::DdOptions dd;            ///< zero test |aᵀr| ≤ tol ‖a‖₁ ‖r‖∞ in the 6D double description
+  /// Zero test |aᵀr| ≤ tol ‖a‖₁ ‖r‖∞ in the (6 + m)-D double description; at most 100,000 rays per
+  /// intermediate cone (wall_push, the largest sample, reaches 41,819 in ~30 s; the pair tests grow
+  /// about cubically), over which the result is numerical_failure (CWC-006).
+  geometry::DdOptions dd = [] {
+    geometry::DdOptions o;
+    o.max_rays = 100'000;
+    return o;
+  }();
   double geometry_tolerance = 1e-10; ///< τ = tol · box diagonal for the halfspace intersection
   /// δ = relaxation · L for the empty/degenerate test (L the model's length scale).
   double degenerate_relaxation = 1e-7;
