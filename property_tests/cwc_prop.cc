@@ -25,7 +25,8 @@ namespace {
 void ExactProjectionBracketsTheExactCwc() {
   const unsigned seed = *rc::gen::inRange<unsigned>(0, 1u << 30);
   // One case in three: G = {a_1} (P is a prism over a polygon, few facets) and the all-rational
-  // loop, whose finished runs have gap exactly 0; else G = {±a e_x} and the floating loop.
+  // loop, whose finished runs can end with gap exactly 0 (then the vertex sets must be equal);
+  // else G = {±a e_x} and the floating loop.
   const bool exact_loop = *rc::gen::inRange(0, 3) == 0;
   std::mt19937 rng(seed);
   const Scenario s = testing::TrimmedStance(testing::RandomStanceScenario(rng), 3, 4, exact_loop ? 1 : 2, true);
