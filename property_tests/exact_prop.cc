@@ -21,13 +21,8 @@ namespace {
 
 Scenario SmallRandomStance(unsigned seed) {
   std::mt19937 rng(seed);
-  Scenario s = testing::RandomStanceScenario(rng);
-  s.friction_sides = 4;
-  auto& contacts = s.stances[0].contacts;
-  if (contacts.size() > 3) contacts.erase(contacts.begin() + 3, contacts.end());
-  const auto& g = s.acceleration_polytope.vertices();
-  s.acceleration_polytope = AccelerationPolytope(std::vector<Vec3>(g.begin(), g.begin() + 2));
-  return s;
+  // ≤ 3 contacts, 4-sided cones, 2 vertices of G: small enough for the exact loop.
+  return testing::TrimmedStance(testing::RandomStanceScenario(rng), 3, 4, 2, false);
 }
 
 double Excursion(const geometry::Polytope3d& inner, const geometry::Polytope3d& outer) {
