@@ -111,21 +111,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     default:
       Fail("unexpected status");
   }
-  // The claim holds exactly (VER-008): emptiness by an exact Farkas certificate; otherwise up to
-  // four inner vertices exactly robust, four outer halfspaces exactly valid and those pairs
-  // nested exactly (a sample, evenly spaced: an exact LP costs ~0.1 s under the sanitizers, and
-  // the floating checks above cover every vertex and pair). A numerical failure claims nothing.
+  // The claim holds exactly (VER-008): emptiness by an exact Farkas certificate; otherwise two
+  // inner vertices exactly robust, two outer halfspaces exactly valid and those pairs nested
+  // exactly (a sample, evenly spaced: an exact LP with fallback pivots costs up to ~1 s under the
+  // sanitizers, and the floating checks above cover every vertex and pair). A numerical failure
+  // claims nothing.
   if (p.status != ProjectionStatus::kNumericalFailure) {
-    std::vector<Vec3> vertices;
-    std::vector<OuterHalfspace> halfspaces;
+    std::vector<Vec3> sample_vertices;
+    std::vector<OuterHalfspace> sample_halfspaces;
     const std::size_t nv = p.inner.vertices.size(), nh = p.outer.halfspaces.size();
     for (std::size_t k = 0; k < nv; k += std::max<std::size_t>(1, (nv + 1) / 2))
-      vertices.push_back(geometry::ToEigen(p.inner.vertices[k]));
+      sample_vertices.push_back(geometry::ToEigen(p.inner.vertices[k]));
     for (std::size_t k = 0; k < nh; k += std::max<std::size_t>(1, (nh + 1) / 2)) {
       const auto& h = p.outer.halfspaces[k];
-      halfspaces.push_back({geometry::ToEigen(h.normal), h.offset, h.origin == geometry::HalfspaceOrigin::kBox});
+      sample_halfspaces.push_back({geometry::ToEigen(h.normal), h.offset, h.origin == geometry::HalfspaceOrigin::kBox});
     }
-    const PolyhedronVerification v = VerifyClaim(RobustModel(s, s.stances[0]), p.status, vertices, halfspaces);
+    const PolyhedronVerification v = VerifyClaim(RobustModel(s, s.stances[0]), p.status, sample_vertices, sample_halfspaces);
     if (!v.certified) {
       std::fprintf(stderr, "%s\n", v.BriefReport().c_str());
       Fail("the floating result is not certified by the exact verifier");
