@@ -58,12 +58,20 @@ bool OptimalEvidence(const LpProblem<double>& p, const Eigen::VectorXd& x, const
   const bool costs_resolved = !raw || cmax <= 1e8 * cmin;
   const auto check = polystance::CheckOptimality(p, x, y);
   const double tol = raw ? 1e-6 : 1e-8;
-  double ranges = 0.0;
-  for (Eigen::Index j = 0; j < p.cols(); ++j)
-    if (std::isfinite(p.upper[j] - p.lower[j])) ranges += p.upper[j] - p.lower[j];
+  // A reduced cost within τ counts as zero (LP-010), so the objective is fixed only within
+  // τ·Σ_j spread_j: the range of a boxed x_j, else |x_j − its finite bound|, else |x_j| (a free
+  // x_j kept nonbasic at its value by a basis repair, corpus regression_warm_gap_free_nonbasic).
+  double spread = 0.0;
+  for (Eigen::Index j = 0; j < p.cols(); ++j) {
+    const bool has_lower = std::isfinite(p.lower[j]), has_upper = std::isfinite(p.upper[j]);
+    if (has_lower && has_upper) spread += p.upper[j] - p.lower[j];
+    else if (has_lower) spread += std::abs(x[j] - p.lower[j]);
+    else if (has_upper) spread += std::abs(p.upper[j] - x[j]);
+    else spread += std::abs(x[j]);
+  }
   const double tau = Solver::Options().optimality_tolerance * std::max(1.0, p.c.size() ? p.c.cwiseAbs().maxCoeff() : 0.0);
   const bool gap_ok = !costs_resolved || check.duality_gap <= tol ||
-                      check.objective_gap <= 2.0 * tau * ranges * (1.0 + 1e-9);
+                      check.objective_gap <= 2.0 * tau * spread * (1.0 + 1e-9);
   return check.primal_residual <= tol && check.bound_violation <= tol && check.dual_infeasibility <= tol && gap_ok;
 }
 
