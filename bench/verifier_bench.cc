@@ -84,7 +84,11 @@ void DoneWhenReport(benchmark::State& state) {
     samples.Print("samples (ridge, stairs_handrail; projection and prisms)");
     std::fflush(stdout);
     const std::vector<Scenario> sets = testing::RandomStanceScenarios(20261215, count);
-    for (std::size_t n = 0; n < sets.size(); ++n)
+    // POLYSTANCE_VERIFY_FIRST = k verifies sets k … count − 1 only, so that a sweep can be split
+    // over processes (same sets: the generator is seeded once for all count).
+    const char* first_env = std::getenv("POLYSTANCE_VERIFY_FIRST");
+    const std::size_t first = first_env ? static_cast<std::size_t>(std::max(0, std::atoi(first_env))) : 0;
+    for (std::size_t n = first; n < sets.size(); ++n)
       for (PolyhedronMethod method : {PolyhedronMethod::kProjection, PolyhedronMethod::kPrisms}) {
         if (methods != "both" && methods != ToString(method)) continue;
         const RobustPolyhedron r = ComputeRobustPolyhedron(sets[n], 0, Floating(method));
