@@ -10,20 +10,12 @@
 #include "polystance/core/com_box.h"
 #include "polystance/core/contact.h"
 #include "polystance/core/scenario.h"
+#include "polystance/testing/expect_invalid_argument.h"
 
 namespace polystance {
 namespace {
 
-// Expects a std::invalid_argument whose message starts with `argument`.
-template <typename F>
-void ExpectInvalidArgument(F&& f, const std::string& argument) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one naming " << argument;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(argument + ":", 0), 0u) << e.what();
-  }
-}
+using testing::ExpectInvalidArgument;
 
 const Mat3 kIdentity = Mat3::Identity();
 

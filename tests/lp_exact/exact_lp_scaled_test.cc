@@ -3,13 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
 
 #include "polystance/lp_exact/exact_lp.h"
+#include "polystance/testing/expect_invalid_argument.h"
 #include "polystance/testing/lp_random.h"
 
 namespace polystance {
@@ -27,14 +27,7 @@ Lp TwoColumns(double b0, double u1, double l1 = 0.0) {
                 Eigen::Vector2d(kInf, u1));
 }
 
-void ExpectThrowsNaming(const std::function<void()>& f, const std::string& field) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected " << field;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(field + ":", 0), 0u) << e.what();
-  }
-}
+using testing::ExpectInvalidArgument;
 
 TEST(ExactLpSession, LPX_010_ScaledBoundsAreExactRationals) {
   ExactLp lp(TwoColumns(1.0, kInf));
@@ -55,22 +48,22 @@ TEST(ExactLpSession, LPX_010_ScaledBoundsAreExactRationals) {
 
 TEST(ExactLpSession, LPX_010_InvalidBoundsNameTheField) {
   ExactLp lp(TwoColumns(1.0, kInf));
-  ExpectThrowsNaming([&] { lp.SetScaledBounds(2, 0, 1, 0, 1); }, "j");
-  ExpectThrowsNaming([&] { lp.SetScaledBounds(0, 0, 1, 0, 0); }, "scale");
-  ExpectThrowsNaming([&] { lp.SetScaledBounds(0, 0, 1, 0, -1); }, "scale");
-  ExpectThrowsNaming([&] { lp.SetScaledBounds(0, 0, 1, kInf, 1); }, "origin");
-  ExpectThrowsNaming([&] { lp.SetScaledBounds(0, std::nan(""), 1, 0, 1); }, "lower");
-  ExpectThrowsNaming([&] { lp.SetScaledBounds(0, kInf, kInf, 0, 1); }, "lower");
-  ExpectThrowsNaming([&] { lp.SetScaledBounds(0, 0, -kInf, 0, 1); }, "upper");
-  ExpectThrowsNaming([&] { lp.SetScaledBounds(0, 2, 1, 0, 1); }, "lower");
-  ExpectThrowsNaming([&] { lp.SetObjective(Eigen::Vector3d::Zero()); }, "c");
-  ExpectThrowsNaming([&] { lp.SetObjective(Eigen::Vector2d(kInf, 0)); }, "c");
+  ExpectInvalidArgument([&] { lp.SetScaledBounds(2, 0, 1, 0, 1); }, "j");
+  ExpectInvalidArgument([&] { lp.SetScaledBounds(0, 0, 1, 0, 0); }, "scale");
+  ExpectInvalidArgument([&] { lp.SetScaledBounds(0, 0, 1, 0, -1); }, "scale");
+  ExpectInvalidArgument([&] { lp.SetScaledBounds(0, 0, 1, kInf, 1); }, "origin");
+  ExpectInvalidArgument([&] { lp.SetScaledBounds(0, std::nan(""), 1, 0, 1); }, "lower");
+  ExpectInvalidArgument([&] { lp.SetScaledBounds(0, kInf, kInf, 0, 1); }, "lower");
+  ExpectInvalidArgument([&] { lp.SetScaledBounds(0, 0, -kInf, 0, 1); }, "upper");
+  ExpectInvalidArgument([&] { lp.SetScaledBounds(0, 2, 1, 0, 1); }, "lower");
+  ExpectInvalidArgument([&] { lp.SetObjective(Eigen::Vector3d::Zero()); }, "c");
+  ExpectInvalidArgument([&] { lp.SetObjective(Eigen::Vector2d(kInf, 0)); }, "c");
   Lp bad = TwoColumns(1.0, kInf);
   bad.b[0] = std::nan("");
-  ExpectThrowsNaming([&] { ExactLp broken(bad); }, "b");
+  ExpectInvalidArgument([&] { ExactLp broken(bad); }, "b");
   Simplex<double>::Options negative;
   negative.primal_feasibility_tolerance = -1.0;
-  ExpectThrowsNaming([&] { ExactLp broken(TwoColumns(1.0, kInf), {}, negative); }, "floating_options");
+  ExpectInvalidArgument([&] { ExactLp broken(TwoColumns(1.0, kInf), {}, negative); }, "floating_options");
   ExactLpOptions invalid;
   invalid.max_iterations = -1;
   ExactLp never(TwoColumns(1.0, kInf), invalid);

@@ -8,19 +8,12 @@
 #include "polystance/core/acceleration_polytope.h"
 #include "polystance/mpc/com_model.h"
 #include "polystance/mpc/stance_constraints.h"
+#include "polystance/testing/expect_invalid_argument.h"
 
 namespace polystance::mpc {
 namespace {
 
-template <typename F>
-void ExpectInvalidArgument(F&& f, const std::string& argument) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one naming " << argument;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(argument, 0), 0u) << e.what();
-  }
-}
+using testing::ExpectInvalidArgument;
 
 // Constant jerk j over dt from (c, ċ, c̈): the Taylor polynomial is exact for a cubic.
 Vec9 IntegrateOneStep(const Vec9& x, const Vec3& j, double dt) {
