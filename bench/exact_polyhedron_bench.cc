@@ -92,8 +92,13 @@ void AgreementReport() {
   int max_facet_difference = 0;
   std::vector<double> ratios;
   double float_total = 0, exact_total = 0;
+  // POLYSTANCE_EXACT_FIRST = k compares sets k … count − 1 only (the earlier ones are drawn and
+  // skipped, so the sets are the same), to split a sweep over processes.
+  const char* first_env = std::getenv("POLYSTANCE_EXACT_FIRST");
+  const int first = first_env ? std::max(0, std::atoi(first_env)) : 0;
   for (int n = 0; n < count; ++n) {
     const Scenario s = testing::RandomStanceScenario(rng);
+    if (n < first) continue;
     RobustPolyhedronOptions fo;
     fo.projection.precision = precision;
     ExactPolyhedronOptions eo;
@@ -127,14 +132,15 @@ void AgreementReport() {
       for (const auto& h : f.projection.outer.halfspaces)
         max_containment = std::max(max_containment, geometry::Dot(h.normal, v) - h.offset);
   }
-  std::printf("exact vs floating over %d random sets at precision %g: %d ok sets compared, %d status differences\n",
-              count, precision, compared, status_differs);
+  std::printf("exact vs floating over random sets %d … %d at precision %g: %d ok sets compared, %d status differences\n",
+              first, count - 1, precision, compared, status_differs);
   std::printf("  max Hausdorff(inner_float, inner_exact) %.3g m, max |vol ratio - 1| %.3g, max facet-count difference %d,"
               " max containment excursion %.3g m\n",
               max_hausdorff, max_volume_deviation, max_facet_difference, max_containment);
   std::printf("  certified queries %ld of %ld (%.1f%%), time ratio exact/double median %.1f, overall %.1f\n", certified,
               queries, queries ? 100.0 * certified / queries : 0.0, Median(ratios),
               float_total > 0 ? exact_total / float_total : 0.0);
+  std::printf("  totals: floating %.1f ms, exact %.1f ms\n", float_total, exact_total);
 }
 
 }  // namespace
