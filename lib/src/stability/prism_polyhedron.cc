@@ -101,6 +101,11 @@ bool InnerIntersection(const std::vector<Shadow>& shadows, const ComBox& box, do
 
 PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t stance_index,
                                        const RobustPolyhedronOptions& options) {
+  return internal::ComputePrismPolyhedron(scenario, stance_index, options, true);
+}
+
+PrismPolyhedron internal::ComputePrismPolyhedron(const Scenario& scenario, std::size_t stance_index,
+                                                 const RobustPolyhedronOptions& options, bool measure_hausdorff) {
   const auto start = std::chrono::steady_clock::now();
   if (stance_index >= scenario.stances.size())
     throw std::out_of_range("stance_index " + std::to_string(stance_index) + " >= " +
@@ -371,7 +376,7 @@ PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t sta
     }
     out.shadows.push_back(std::move(s.info));
   }
-  if (!pr.inner.empty() && !pr.outer.empty())
+  if (measure_hausdorff && !pr.inner.empty() && !pr.outer.empty())
     result.hausdorff = geometry::Hausdorff(pr.inner, pr.outer).distance;
   result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   pr.total_ms = result.time_ms;

@@ -85,7 +85,10 @@ RobustPolyhedron ComputeRobustPolyhedron(const Scenario& scenario, std::size_t s
     return result;
   }
   if (options.method == PolyhedronMethod::kPrisms) {
-    result = ComputePrismPolyhedron(scenario, stance_index, options).polyhedron;
+    // ApplyCertificationMargin measures the Hausdorff distance of the scaled polytopes; the prism
+    // method measures it only when there is no margin (the reported value is the same).
+    result = internal::ComputePrismPolyhedron(scenario, stance_index, options, options.certification_margin == 0.0)
+                 .polyhedron;
     const auto margin_start = std::chrono::steady_clock::now();
     ApplyCertificationMargin(options.certification_margin, &result);
     result.time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - margin_start).count();

@@ -52,4 +52,12 @@ struct PrismPolyhedron {
 PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t stance_index,
                                        const RobustPolyhedronOptions& options = {});
 
+namespace internal {
+/// ComputePrismPolyhedron, with the Hausdorff distance between inner and outer measured only when
+/// `measure_hausdorff` (else it stays 0): ComputeRobustPolyhedron measures it after the
+/// certification margin has scaled both polytopes, so measuring it here too would be wasted.
+PrismPolyhedron ComputePrismPolyhedron(const Scenario& scenario, std::size_t stance_index,
+                                       const RobustPolyhedronOptions& options, bool measure_hausdorff);
+}  // namespace internal
+
 }  // namespace polystance
