@@ -505,6 +505,43 @@ TEST(Simplex, LP_003_RefactorizationScheduleKeepsResidualsSmall) {
   }
 }
 
+TEST(Simplex, LP_003_FewPivotVerdictsNeedNoSecondFactorization) {
+  // (d): a verdict on values from a fresh factorization, or at most residual_check_interval etas
+  // old with tiny checked residuals, is accepted as it stands; older values are refactorized first.
+  std::mt19937 rng(31);
+  int few = 0, many = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Lp p = testing::RandomBoundedLp(rng, 6, 14);
+    Solver solver;
+    solver.Load(p);
+    Solver::Summary cold, again;
+    ASSERT_EQ(solver.Solve(&cold), LpStatus::kOptimal);
+    ExpectOptimalEvidence(p, cold);
+    if (cold.pivots <= Solver::Options{}.residual_check_interval) {
+      EXPECT_EQ(cold.refactorizations, 1) << "trial " << trial << ": only the crash basis is factorized";
+      ++few;
+    }
+    // Setting the optimal basis again makes the re-solve factorize it afresh: that confirms the verdict.
+    solver.SetBasis(cold.basis);
+    ASSERT_EQ(solver.Solve(&again), LpStatus::kOptimal);
+    EXPECT_EQ(again.pivots, 0);
+    EXPECT_EQ(again.refactorizations, 1);
+    ExpectOptimalEvidence(p, again);
+    // With residual_check_interval 1 a verdict after two or more pivots is refactorized first.
+    Solver::Options strict;
+    strict.residual_check_interval = 1;
+    const auto checked = SolveCold(p, strict);
+    ExpectOptimalEvidence(p, checked);
+    EXPECT_NEAR(checked.objective, cold.objective, 1e-9 * (1 + std::abs(cold.objective))) << "trial " << trial;
+    if (checked.pivots >= 2) {
+      EXPECT_GE(checked.refactorizations, 2) << "trial " << trial;
+      ++many;
+    }
+  }
+  EXPECT_GT(few, 0);
+  EXPECT_GT(many, 0);
+}
+
 TEST(Simplex, LP_003_IllConditionedRowsStayAccurate) {
   // Rows scaled over 12 orders of magnitude: the evidence check is relative, per row.
   std::mt19937 rng(23);

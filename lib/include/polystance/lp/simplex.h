@@ -132,6 +132,7 @@ class Simplex {
   void Btran(Vector& v);  // v ← B⁻ᵀv
   void ComputeBasicValues();
   Scalar BasicResidual();
+  Scalar DualResidual() const;
   Scalar PhaseCosts(bool* phase1);
   Index EstimatedEntering(bool phase1, const Scalar& tau, Scalar* dq);
   void ExportBasis(LpBasis* basis) const;

@@ -469,6 +469,30 @@ Scalar Simplex<Scalar>::BasicResidual() {
   return rel;
 }
 
+// ‖c_B − Bᵀy‖∞ relative to 1 + max_k (|c_Bk| + Σ_i |B_ik y_i|), with c_B the current phase costs
+// (basic_cost_): how well y solves its BTRAN, checked against the data (LP-003).
+template <class Scalar>
+Scalar Simplex<Scalar>::DualResidual() const {
+  Scalar res(0), scale(0);
+  for (Index k = 0; k < m_; ++k) {
+    const Index j = basic_[k];
+    Scalar dot(0), magnitude(0);
+    if (j >= n_) {
+      dot = y_[j - n_];
+      magnitude = Traits::Abs(dot);
+    } else {
+      for (Index p = col_start_[j]; p < col_start_[j + 1]; ++p) {
+        const Scalar t = value_[p] * y_[row_index_[p]];
+        dot += t;
+        magnitude += Traits::Abs(t);
+      }
+    }
+    res = std::max(res, Traits::Abs(basic_cost_[k] - dot));
+    scale = std::max(scale, Traits::Abs(basic_cost_[k]) + magnitude);
+  }
+  return res / (Scalar(1) + scale);
+}
+
 // Phase costs of the basic variables: −1 below its lower bound, +1 above its upper bound, 0
 // otherwise (composite phase 1); the true costs when every basic variable is feasible.
 template <class Scalar>
@@ -574,7 +598,8 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     CrashBasis();
     has_basis_ = true;
   }
-  if (!factor_valid_ || eta_count_ >= interval) Factorize();
+  const bool fresh = !factor_valid_ || eta_count_ >= interval;
+  if (fresh) Factorize();
   ComputeBasicValues();
 
   const Scalar delta = options_.primal_feasibility_tolerance;
@@ -582,10 +607,12 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
   const Scalar tau_phase1 = options_.optimality_tolerance;
   int consecutive_degenerate = 0;
   int since_check = 0;
-  // The current values come from a fresh factorization. Exact arithmetic has no drift: its values
-  // are always as good as fresh, so an exact type never refactorizes to confirm a verdict.
+  // The current values come from a fresh factorization (LP-003): true after Factorize() and
+  // ComputeBasicValues() with no eta since, so a verdict reached before the first pivot needs no
+  // second factorization to confirm it. Exact arithmetic has no drift: its values are always as
+  // good as fresh, so an exact type never refactorizes to confirm a verdict.
   constexpr bool kAlwaysVerified = Traits::kExact;
-  bool verified = kAlwaysVerified;
+  bool verified = kAlwaysVerified || fresh;
   LpStatus status = LpStatus::kNotRun;
   const char* message = "";
   Index ray_entering = -1;
@@ -607,6 +634,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     if (eta_count_ >= interval) {
       Factorize();
       ComputeBasicValues();
+      verified = true;
     }
     // Exact values have no drift: the residual is 0 by construction, so exact types skip the check.
     if (!Traits::kExact && since_check >= options_.residual_check_interval) {
@@ -702,11 +730,18 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
       }
     }
     if (q < 0) {
+      // LP-003 (d): a verdict rests on values from a fresh factorization whose residual is within
+      // residual_tolerance, or on values at most residual_check_interval etas old whose primal and
+      // dual residuals, both checked against the data, are within residual_tolerance/1000 (a
+      // refactorization would then change only rounding, and it costs more than the few pivots
+      // of a warm solve).
       if (!verified) {
-        refresh();
-        continue;
-      }
-      if (!Traits::kExact && BasicResidual() > options_.residual_tolerance) {
+        const Scalar tiny = options_.residual_tolerance / Scalar(1000);
+        if (!(eta_count_ <= options_.residual_check_interval && BasicResidual() <= tiny && DualResidual() <= tiny)) {
+          refresh();
+          continue;
+        }
+      } else if (!Traits::kExact && BasicResidual() > options_.residual_tolerance) {
         status = LpStatus::kNumericalFailure;
         message = "basis residual above residual_tolerance at termination";
         break;
