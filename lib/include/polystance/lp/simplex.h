@@ -125,6 +125,7 @@ class Simplex {
   bool HasLower(Index j) const { return Traits::IsFinite(lower_[j]); }
   bool HasUpper(Index j) const { return Traits::IsFinite(upper_[j]); }
   Scalar ColumnDot(Index j, const Vector& v) const;
+  void PriceAll(bool phase1);  // dense_pricing_: d_ ← c − Aᵀy_ (0 − Aᵀy_ in phase 1), every column
   void CrashBasis();
   void PlaceNonbasic(Index j);
   bool Factorize();
@@ -145,6 +146,11 @@ class Simplex {
   Index m_ = 0, n_ = 0, total_ = 0;  // total_ = n + m (structural then artificial)
 
   Matrix a_;                     // R A: rows equilibrated by powers of two
+  // Floating-point types with at least a third of A nonzero price all columns at once, row by
+  // row (PriceAll), from R A stored row-major; the others price column by column (ColumnDot).
+  bool dense_pricing_ = false;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> a_rows_;
+  std::vector<Index> nonzero_rows_;  // PriceAll's rows with y_i ≠ 0, m
   Vector b_, row_scale_;         // R b and diag(R)
   // The nonzeros of R A by column (pricing and column loads cost O(nnz), not O(mn)).
   std::vector<Index> col_start_, row_index_;

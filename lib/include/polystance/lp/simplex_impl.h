@@ -6,6 +6,7 @@
 #include <chrono>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "polystance/lp/certificates.h"
 #include "polystance/lp/simplex.h"
@@ -73,6 +74,16 @@ void Simplex<Scalar>::Load(const LpProblem<Scalar>& problem) {
         value_.push_back(a_(i, j));
       }
     col_start_[j + 1] = static_cast<Index>(row_index_.size());
+  }
+  // Dense pricing (PriceAll) pays for every entry of A but vectorizes; by column it pays only for
+  // the nonzeros, about three times as much each. A third of the entries nonzero is the break-even.
+  dense_pricing_ = !Traits::kExact && 3 * static_cast<Index>(value_.size()) >= m_ * n_;
+  if (dense_pricing_) {
+    a_rows_ = a_;
+    nonzero_rows_.assign(m_, 0);
+  } else {
+    a_rows_.resize(0, 0);
+    nonzero_rows_.clear();
   }
   x_ = Vector::Zero(total_);
   status_.assign(total_, VariableStatus::kAtLower);
@@ -192,6 +203,44 @@ Scalar Simplex<Scalar>::ColumnDot(Index j, const Vector& v) const {
   Scalar sum(0);
   for (Index p = col_start_[j]; p < col_start_[j + 1]; ++p) sum += value_[p] * v[row_index_[p]];
   return sum;
+}
+
+// dense_pricing_ only: d_j = c_j − Σ_i (RA)_ij y_i (0 − … in phase 1) for all columns at once,
+// accumulated row by row so the inner loop runs along a contiguous row and vectorizes. Each sum adds the same
+// products in the same order (rows ascending) as ColumnDot; the extra terms are (RA)_ij = 0 times
+// a finite y_i, i.e. ±0, which leave a sum unchanged, so d_j is bit-identical to
+// c_j − ColumnDot(j, y_).
+template <class Scalar>
+void Simplex<Scalar>::PriceAll(bool phase1) {
+  Scalar* d = d_.data();
+  for (Index j = 0; j < n_; ++j) d[j] = Scalar(0);
+  // Up to four rows per sweep (the terms still added one at a time, rows ascending): fewer loads
+  // and stores of d.
+  Index count = 0;
+  for (Index i = 0; i < m_; ++i)
+    if (y_[i] != Scalar(0)) nonzero_rows_[count++] = i;
+  const Scalar* a = a_rows_.data();
+  Index t = 0;
+  for (; t + 4 <= count; t += 4) {
+    const Index i0 = nonzero_rows_[t], i1 = nonzero_rows_[t + 1], i2 = nonzero_rows_[t + 2], i3 = nonzero_rows_[t + 3];
+    const Scalar y0 = y_[i0], y1 = y_[i1], y2 = y_[i2], y3 = y_[i3];
+    const Scalar *r0 = a + i0 * n_, *r1 = a + i1 * n_, *r2 = a + i2 * n_, *r3 = a + i3 * n_;
+    for (Index j = 0; j < n_; ++j) d[j] = (((d[j] + r0[j] * y0) + r1[j] * y1) + r2[j] * y2) + r3[j] * y3;
+  }
+  for (; t + 2 <= count; t += 2) {
+    const Index i0 = nonzero_rows_[t], i1 = nonzero_rows_[t + 1];
+    const Scalar y0 = y_[i0], y1 = y_[i1];
+    const Scalar *r0 = a + i0 * n_, *r1 = a + i1 * n_;
+    for (Index j = 0; j < n_; ++j) d[j] = (d[j] + r0[j] * y0) + r1[j] * y1;
+  }
+  for (; t < count; ++t) {
+    const Index i0 = nonzero_rows_[t];
+    const Scalar y0 = y_[i0];
+    const Scalar* r0 = a + i0 * n_;
+    for (Index j = 0; j < n_; ++j) d[j] += r0[j] * y0;
+  }
+  for (Index j = 0; j < n_; ++j) d[j] = (phase1 ? Scalar(0) : cost_[j]) - d[j];
+  for (Index i = 0; i < m_; ++i) d[n_ + i] = (phase1 ? Scalar(0) : cost_[n_ + i]) - y_[i];
 }
 
 template <class Scalar>
@@ -617,6 +666,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
   const char* message = "";
   Index ray_entering = -1;
   Scalar ray_sign(0);
+  bool priced_phase2 = false;  // d_ = c − Aᵀy_ for the current y_ (its last pricing was in phase 2)
 
   auto refresh = [&] {
     Factorize();
@@ -705,29 +755,40 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
       if (!(std::abs(dj) > static_cast<double>(terms + 4) * 4.5e-16 * magnitude + 1e-290)) return false;
       return (st == VariableStatus::kAtLower && dj > 0.0) || (st == VariableStatus::kAtUpper && dj < 0.0);
     };
-    for (Index j = 0; !estimated && j < total_; ++j) {
-      const VariableStatus st = status_[j];
-      if (st == VariableStatus::kBasic || IsFixed(j)) continue;
-      if constexpr (Traits::kExact) {
-        if (filter && ruled_out(j, st)) continue;
+    // With dense_pricing_ PriceAll has every d_j; otherwise each candidate's d_j is computed in the
+    // loop (the loop is instantiated for both cases, so neither pays for the other's test).
+    priced_phase2 = dense_pricing_ && !phase1;
+    if (dense_pricing_) PriceAll(phase1);
+    auto choose = [&](auto dense) {
+      for (Index j = 0; !estimated && j < total_; ++j) {
+        const VariableStatus st = status_[j];
+        if (st == VariableStatus::kBasic || IsFixed(j)) continue;
+        if constexpr (Traits::kExact) {
+          if (filter && ruled_out(j, st)) continue;
+        }
+        if constexpr (!decltype(dense)::value) d_[j] = (phase1 ? Scalar(0) : cost_[j]) - ColumnDot(j, y_);
+        const Scalar dj = d_[j];
+        const bool eligible = (st == VariableStatus::kAtLower && dj < -tau) ||
+                              (st == VariableStatus::kAtUpper && dj > tau) ||
+                              (st == VariableStatus::kFree && Traits::Abs(dj) > tau);
+        if (!eligible) continue;
+        if (bland) {
+          q = j;
+          dq = dj;
+          break;
+        }
+        const Scalar score = devex ? dj * dj / devex_weight_[j] : Traits::Abs(dj);
+        if (score > best) {
+          best = score;
+          q = j;
+          dq = dj;
+        }
       }
-      const Scalar dj = (phase1 ? Scalar(0) : cost_[j]) - ColumnDot(j, y_);
-      d_[j] = dj;
-      const bool eligible = (st == VariableStatus::kAtLower && dj < -tau) ||
-                            (st == VariableStatus::kAtUpper && dj > tau) ||
-                            (st == VariableStatus::kFree && Traits::Abs(dj) > tau);
-      if (!eligible) continue;
-      if (bland) {
-        q = j;
-        dq = dj;
-        break;
-      }
-      const Scalar score = devex ? dj * dj / devex_weight_[j] : Traits::Abs(dj);
-      if (score > best) {
-        best = score;
-        q = j;
-        dq = dj;
-      }
+    };
+    if (dense_pricing_) {
+      choose(std::true_type{});
+    } else {
+      choose(std::false_type{});
     }
     if (q < 0) {
       // LP-003 (d): a verdict rests on values from a fresh factorization whose residual is within
@@ -961,7 +1022,12 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
   s.y.resize(m_);
   for (Index i = 0; i < m_; ++i) s.y[i] = row_scale_[i] * y_[i];  // duals of the unscaled rows
   s.reduced_costs.resize(n_);
-  for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = problem_.c[j] - ColumnDot(j, y_);
+  if (dense_pricing_) {
+    if (!priced_phase2) PriceAll(false);  // cost_ holds c for the structural columns
+    for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = d_[j];
+  } else {
+    for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = problem_.c[j] - ColumnDot(j, y_);
+  }
   s.farkas.resize(m_);
   s.farkas.setZero();
   s.ray.resize(n_);
