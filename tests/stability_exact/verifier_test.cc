@@ -175,6 +175,18 @@ TEST(Verifier, VER_006_EmptinessIsCertifiedByAnExactFarkasGap) {
   EXPECT_EQ(CountKind(wrong, VerificationFailureKind::kNotEmpty), 1);
 }
 
+// Regression (VER-009's 1,000-set sweep, random set 990, projection): a warm support LP stopped
+// tolerance-optimal at τ = 1e−9 with an outer offset 4.6e−10 m below the exact support, more than
+// the certification margin raised it; the support LPs now run at τ = 1e−12 (VER-007).
+TEST(Verifier, VER_007_VER_009_TightSupportToleranceKeepsOuterOffsetsValidRegression) {
+  const Scenario s = testing::RandomStanceScenarios(20261215, 991)[990];
+  EXPECT_EQ(RobustPolyhedronOptions{}.lp.optimality_tolerance, 1e-12);
+  const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0);
+  ASSERT_EQ(r.status(), ProjectionStatus::kOk);
+  const PolyhedronVerification v = VerifyRobustPolyhedron(s, 0, r);
+  EXPECT_TRUE(v.certified) << v.BriefReport();
+}
+
 TEST(Verifier, VER_007_CertificationMarginShrinksInnerGrowsOuterConsistently) {
   const Scenario s = Sample("ridge");
   RobustPolyhedronOptions raw;

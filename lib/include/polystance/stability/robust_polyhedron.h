@@ -21,7 +21,14 @@ const char* ToString(PolyhedronMethod method);
 struct RobustPolyhedronOptions {
   PolyhedronMethod method = PolyhedronMethod::kProjection;
   ProjectionOptions projection;       ///< precision ε, iteration cap, measure, tolerances
-  Simplex<double>::Options lp;        ///< the support LP's tolerances
+  /// The support LPs' options: the simplex defaults except optimality_tolerance τ = 1e−12. A
+  /// tolerance-optimal value is below the exact support by up to ~τ·Σ|x_j| (LP-010); at 1e−9 that
+  /// exceeded the certification margin on an outer offset (VER-007, random set 990: 4.6e−10 m).
+  Simplex<double>::Options lp = [] {
+    Simplex<double>::Options o;
+    o.optimality_tolerance = 1e-12;
+    return o;
+  }();
   bool warm_start = true;             ///< reuse the previous optimal basis between directions
   /// Certification margin δ (spec/stability_exact.md VER-007): the reported inner polytope is
   /// scaled by (1 − δ) about its vertex centroid g (v ← g + (1 − δ)(v − g), offsets alike) and the
