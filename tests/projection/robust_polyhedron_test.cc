@@ -193,6 +193,37 @@ TEST(RobustPolyhedron, RPH_004_TranslationRotationAndMassInvariance) {
   EXPECT_NEAR(ComputeRobustPolyhedron(flat, 0, o).projection.inner_volume, v58, 1e-9);
 }
 
+TEST(RobustPolyhedron, RPH_010_LP_010_RegressionPhaseOneDoesNotPriceRoundingNoise) {
+  // Random set 5859 of bench/projection_bench's sweep (seed 20261214): at τ = 1e−12 every cold
+  // support LP cycled in phase 1 between two columns whose |d_j| ≈ 1e−12 lay below the rounding of
+  // d_j itself (‖y‖∞ ≈ 1.4e4): 200000 iterations and numerical_failure.
+  const auto loaded = LoadScenarioFromFile(std::string(POLYSTANCE_SOURCE_DIR) +
+                                           "/tests/data/regressions/phase1_rounding_noise_cycle.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.ProblemReport();
+  const Scenario& s = *loaded.scenario;
+  Simplex<double>::Options tight;
+  tight.optimality_tolerance = 1e-12;
+  RobustLp cold(RobustModel(s, s.stances[0]), tight);
+  RobustLp loose(RobustModel(s, s.stances[0]));  // the simplex default τ = 1e−9
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      Vec3 d = Vec3::Zero();
+      d[axis] = sign;
+      cold.ResetSupportBasis();
+      const SupportResult a = cold.Support(d);
+      ASSERT_EQ(a.status, LpStatus::kOptimal) << cold.last_support_summary().BriefReport();
+      EXPECT_LT(a.iterations, 10000);
+      const SupportResult b = loose.Support(d);
+      ASSERT_EQ(b.status, LpStatus::kOptimal);
+      EXPECT_NEAR(a.value, b.value, 1e-8) << d.transpose();
+    }
+  RobustPolyhedronOptions o;
+  o.projection.precision = 1e-3;
+  const auto r = ComputeRobustPolyhedron(s, 0, o);
+  EXPECT_EQ(r.status(), ProjectionStatus::kOk) << r.projection.message;
+  EXPECT_EQ(r.projection.failed_queries, 0);
+}
+
 TEST(RobustPolyhedron, RPH_005_RegressionStalledPhaseOneOfTheSupportLp) {
   // Found by the random sweep of bench/projection_bench: the first support LP stalled for 100000
   // degenerate phase-1 pivots under Harris' ratio test.

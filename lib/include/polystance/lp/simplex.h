@@ -171,6 +171,8 @@ class Simplex {
   Vector devex_weight_;  // total_: Devex reference weights w_j ≥ 1
   // Exact types only: double images of value_, cost_ and y_ for the estimated pricing pass.
   std::vector<double> approx_value_, approx_cost_, approx_y_;
+  // Floating types only, total_: the rounding floor of d_j is rounding_y_[j]·‖y‖∞ + rounding_cost_[j]·|c_j|.
+  std::vector<double> rounding_y_, rounding_cost_;
   Scalar b_norm_ = Scalar(0), c_norm_ = Scalar(0);
   int refactorizations_ = 0, repairs_ = 0;
   double max_residual_ = 0.0;
