@@ -31,7 +31,8 @@ class Simplex {
   struct Options {
     /// δ: basic x_j is feasible iff l_j − δ(1 + |l_j|) ≤ x_j ≤ u_j + δ(1 + |u_j|); also Harris' relaxation.
     Scalar primal_feasibility_tolerance = Traits::PrimalFeasibilityTolerance();
-    /// τ: nonbasic j may enter iff d_j = c_j − yᵀA_j < −τ·max(1, ‖c‖∞) at lower (> at upper, |d_j| > … if free).
+    /// τ: nonbasic j may enter iff d_j = c_j − yᵀA_j < −τ·max(1, ‖c‖∞) at lower (> at upper, |d_j| > … if free)
+    /// and, in floating point, |d_j| is above its rounding floor (LP-010), so τ = 0 means optimal to rounding.
     Scalar optimality_tolerance = Traits::OptimalityTolerance();
     /// The ratio test ignores α_i = (B⁻¹A_q)_i with |α_i| ≤ this · max(1, ‖α‖∞).
     Scalar pivot_tolerance = Traits::PivotTolerance();
