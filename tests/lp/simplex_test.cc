@@ -390,6 +390,9 @@ TEST(Simplex, LP_010_InvalidOptionsNeverRun) {
   options.optimality_tolerance = std::nan("");
   expect_invalid(options, "optimality_tolerance");
   options = {};
+  options.phase1_tolerance = -1e-12;
+  expect_invalid(options, "phase1_tolerance");
+  options = {};
   options.pivot_tolerance = 1.0;
   expect_invalid(options, "pivot_tolerance");
   options = {};

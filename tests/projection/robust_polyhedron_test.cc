@@ -6,6 +6,7 @@
 
 #include "polystance/core/samples.h"
 #include "polystance/core/scenario_io.h"
+#include "polystance/lp/certificates.h"
 #include "polystance/stability/robust_lp.h"
 #include "polystance/stability/robust_polyhedron.h"
 #include "polystance/testing/scenario_builders.h"
@@ -201,8 +202,8 @@ TEST(RobustPolyhedron, RPH_010_LP_010_RegressionPhaseOneDoesNotPriceRoundingNois
                                            "/tests/data/regressions/phase1_rounding_noise_cycle.json");
   ASSERT_TRUE(loaded.ok()) << loaded.ProblemReport();
   const Scenario& s = *loaded.scenario;
-  Simplex<double>::Options tight;
-  tight.optimality_tolerance = 1e-12;
+  Simplex<double>::Options tight;  // phase 1 at 1e−12 too: what the support LPs did before τ₁
+  tight.optimality_tolerance = tight.phase1_tolerance = 1e-12;
   RobustLp cold(RobustModel(s, s.stances[0]), tight);
   RobustLp loose(RobustModel(s, s.stances[0]));  // the simplex default τ = 1e−9
   for (int axis = 0; axis < 3; ++axis)
@@ -221,6 +222,28 @@ TEST(RobustPolyhedron, RPH_010_LP_010_RegressionPhaseOneDoesNotPriceRoundingNois
   o.projection.precision = 1e-3;
   const auto r = ComputeRobustPolyhedron(s, 0, o);
   EXPECT_EQ(r.status(), ProjectionStatus::kOk) << r.projection.message;
+  EXPECT_EQ(r.projection.failed_queries, 0);
+}
+
+TEST(RobustPolyhedron, RPH_011_LP_010_RegressionDegeneratePhaseOneAtTheSupportTolerance) {
+  // Random set 8409 of the projection sweep (seed 20261214), an empty set: with phase 1 at the
+  // support LPs' τ = 1e−12 the first support LP cycled through degenerate Bland pivots (and basis
+  // repairs) to the iteration cap; phase 1 at τ₁ = 1e−9 ends infeasible with a proof.
+  const auto loaded = LoadScenarioFromFile(std::string(POLYSTANCE_SOURCE_DIR) +
+                                           "/tests/data/regressions/phase1_degenerate_empty.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.ProblemReport();
+  const Scenario& s = *loaded.scenario;
+  const RobustPolyhedronOptions defaults;
+  EXPECT_EQ(defaults.lp.phase1_tolerance, 1e-9);
+  RobustLp lp(RobustModel(s, s.stances[0]), defaults.lp);
+  const SupportResult first = lp.Support(Vec3(1, 0, 0));
+  ASSERT_EQ(first.status, LpStatus::kInfeasible) << lp.last_support_summary().BriefReport();
+  const LpFarkasCheck proof = CheckFarkasCertificate(lp.support_problem(), lp.last_support_summary().farkas);
+  EXPECT_TRUE(proof.valid(1e-12)) << proof.relative_gap;
+  RobustPolyhedronOptions o;
+  o.projection.precision = 1e-3;
+  const auto r = ComputeRobustPolyhedron(s, 0, o);
+  EXPECT_EQ(r.status(), ProjectionStatus::kEmpty) << r.projection.message;
   EXPECT_EQ(r.projection.failed_queries, 0);
 }
 

@@ -34,6 +34,10 @@ class Simplex {
     /// τ: nonbasic j may enter iff d_j = c_j − yᵀA_j < −τ·max(1, ‖c‖∞) at lower (> at upper, |d_j| > … if free)
     /// and, in floating point, |d_j| is above its rounding floor (LP-010), so τ = 0 means optimal to rounding.
     Scalar optimality_tolerance = Traits::OptimalityTolerance();
+    /// τ₁: the same rule in phase 1 (costs ±1 on the infeasible basic variables, no ‖c‖ scaling). Phase 1
+    /// fixes no objective value — a feasible end is a primal fact and an infeasible one must pass its
+    /// Farkas check (LP-008) — so a tight τ for phase 2's value need not tighten it (RPH-010).
+    Scalar phase1_tolerance = Traits::OptimalityTolerance();
     /// The ratio test ignores α_i = (B⁻¹A_q)_i with |α_i| ≤ this · max(1, ‖α‖∞).
     Scalar pivot_tolerance = Traits::PivotTolerance();
     /// LU calls a basis column dependent when its best pivot is ≤ this · max(1, ‖B_k‖∞) (then repaired, LP-011).

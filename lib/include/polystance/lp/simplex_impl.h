@@ -22,6 +22,7 @@ bool Simplex<Scalar>::Options::Validate(std::string* why) const {
   auto tolerance_ok = [](const Scalar& t) { return !Traits::IsNan(t) && t >= Scalar(0) && t < Scalar(1); };
   if (!tolerance_ok(primal_feasibility_tolerance)) return bad("primal_feasibility_tolerance: must be in [0, 1)");
   if (!tolerance_ok(optimality_tolerance)) return bad("optimality_tolerance: must be in [0, 1)");
+  if (!tolerance_ok(phase1_tolerance)) return bad("phase1_tolerance: must be in [0, 1)");
   if (!tolerance_ok(pivot_tolerance)) return bad("pivot_tolerance: must be in [0, 1)");
   if (!tolerance_ok(singular_tolerance)) return bad("singular_tolerance: must be in [0, 1)");
   if (!tolerance_ok(residual_tolerance)) return bad("residual_tolerance: must be in [0, 1)");
@@ -666,7 +667,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
 
   const Scalar delta = options_.primal_feasibility_tolerance;
   const Scalar tau_phase2 = options_.optimality_tolerance * std::max(Scalar(1), c_norm_);
-  const Scalar tau_phase1 = options_.optimality_tolerance;
+  const Scalar tau_phase1 = options_.phase1_tolerance;
   int consecutive_degenerate = 0;
   int since_check = 0;
   // The current values come from a fresh factorization (LP-003): true after Factorize() and

@@ -24,6 +24,7 @@ struct RobustPolyhedronOptions {
   /// The support LPs' options: the simplex defaults except optimality_tolerance τ = 1e−12. A
   /// tolerance-optimal value is below the exact support by up to ~τ·Σ|x_j| (LP-010); at 1e−9 that
   /// exceeded the certification margin on an outer offset (VER-007, random set 990: 4.6e−10 m).
+  /// Phase 1 keeps τ₁ = 1e−9: it fixes no value, and at 1e−12 a degenerate one cycled (RPH-011).
   Simplex<double>::Options lp = [] {
     Simplex<double>::Options o;
     o.optimality_tolerance = 1e-12;
