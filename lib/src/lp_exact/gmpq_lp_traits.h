@@ -9,6 +9,7 @@
 #include <string>
 
 #include "polystance/lp/lp_problem.h"
+#include "lp_exact/fraction_free_lu.h"
 #include "polystance/lp/simplex.h"
 
 namespace polystance {
@@ -20,6 +21,8 @@ template <>
 struct LpScalarTraits<CGAL::Gmpq> {
   using Q = CGAL::Gmpq;
   static constexpr bool kExact = true;
+  /// Bareiss factorization and solves over integers with a common denominator (LPX-013).
+  using BasisFactor = internal::FractionFreeLu;
   static const Q& Infinity() {
     static const Q kInfinity = Sentinel();
     return kInfinity;

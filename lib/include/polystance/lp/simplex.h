@@ -10,11 +10,29 @@
 /// product-form eta updates. Every array the pivot loop touches is allocated by Load().
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "polystance/lp/lp_problem.h"
 
 namespace polystance {
+
+namespace internal {
+/// A number type may bring its own basis factorization, LpScalarTraits<Scalar>::BasisFactor
+/// (LPX-013: fraction-free for exact rationals), with Index Factorize(const Matrix& basis)
+/// (−1, or the first dependent position; row_order() then lists the unpivoted rows from there),
+/// Solve(Vector&) (v ← B₀⁻¹v) and SolveTransposed(Vector&) (v ← B₀⁻ᵀv). The simplex keeps its
+/// eta file on top. Without one, the dense LU below is used.
+struct NoBasisFactor {};
+template <class T, class = void>
+struct BasisFactorOf {
+  using type = NoBasisFactor;
+};
+template <class T>
+struct BasisFactorOf<T, std::void_t<typename LpScalarTraits<T>::BasisFactor>> {
+  using type = typename LpScalarTraits<T>::BasisFactor;
+};
+}  // namespace internal
 
 template <class Scalar>
 class Simplex {
@@ -130,10 +148,13 @@ class Simplex {
   bool HasLower(Index j) const { return Traits::IsFinite(lower_[j]); }
   bool HasUpper(Index j) const { return Traits::IsFinite(upper_[j]); }
   Scalar ColumnDot(Index j, const Vector& v) const;
+  // d_j = c_j − A_jᵀy_ (0 − … in phase 1); kOwnFactor: from the factor's integer image of y_.
+  Scalar PhaseReducedCost(Index j, bool phase1);
   void PriceAll(bool phase1);  // dense_pricing_: d_ ← c − Aᵀy_ (0 − Aᵀy_ in phase 1), every column
   void CrashBasis();
   void PlaceNonbasic(Index j);
   bool Factorize();
+  void Displace(Index j);  // j leaves the basis in a repair: to its nearer finite bound, else free
   void Ftran(Vector& v);  // v ← B⁻¹v
   void Btran(Vector& v);  // v ← B⁻ᵀv
   void ComputeBasicValues();
@@ -166,11 +187,15 @@ class Simplex {
   std::vector<Index> basic_;     // basic_[k]: variable at basis position k
   std::vector<Index> position_;  // position_[j]: basis position of j, or −1
 
+  using BasisFactor = typename internal::BasisFactorOf<Scalar>::type;
+  static constexpr bool kOwnFactor = !std::is_same_v<BasisFactor, internal::NoBasisFactor>;
+  BasisFactor basis_factor_;    // kOwnFactor: B_0 factorized by the number type (lu_ holds B_0)
   Matrix lu_;                   // P B_0 = L U, unit L below the diagonal, U on and above
   std::vector<Index> perm_;     // row k of P B_0 is row perm_[k] of B_0
   Matrix eta_alpha_;            // m × refactor_interval: α columns of the eta file
   std::vector<Index> eta_row_;  // pivot position of each eta
   int eta_count_ = 0;
+  bool factor_holds_y_ = false;  // kOwnFactor: the factor's last SolveTransposed is y_
 
   Vector y_, d_, alpha_, rho_, rhs_, work_, basic_cost_, col_scale_;
   Vector devex_weight_;  // total_: Devex reference weights w_j ≥ 1

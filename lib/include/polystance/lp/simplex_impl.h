@@ -117,6 +117,8 @@ void Simplex<Scalar>::Load(const LpProblem<Scalar>& problem) {
   work_.resize(m_);
   basic_cost_.resize(m_);
   col_scale_.resize(m_);
+  if constexpr (kOwnFactor) basis_factor_.SetColumns(col_start_, row_index_, value_);
+  factor_holds_y_ = false;
   if constexpr (Traits::kExact) {
     approx_value_.resize(value_.size());
     for (std::size_t p = 0; p < value_.size(); ++p) approx_value_[p] = Traits::ToDouble(value_[p]);
@@ -219,6 +221,15 @@ Scalar Simplex<Scalar>::ColumnDot(Index j, const Vector& v) const {
   return sum;
 }
 
+template <class Scalar>
+Scalar Simplex<Scalar>::PhaseReducedCost(Index j, bool phase1) {
+  const Scalar c = phase1 ? Scalar(0) : cost_[j];
+  if constexpr (kOwnFactor) {
+    if (factor_holds_y_ && j < n_) return basis_factor_.ReducedCost(c, j);
+  }
+  return c - ColumnDot(j, y_);
+}
+
 // dense_pricing_ only: d_j = c_j − Σ_i (RA)_ij y_i (0 − … in phase 1) for all columns at once,
 // accumulated row by row so the inner loop runs along a contiguous row and vectorizes. Each sum adds the same
 // products in the same order (rows ascending) as ColumnDot; the extra terms are (RA)_ij = 0 times
@@ -289,7 +300,59 @@ void Simplex<Scalar>::CrashBasis() {
 // is dependent on the previous ones: it leaves the basis and the artificial of a row not yet
 // pivoted takes its place; that column is e_k in the permuted, partially eliminated system (LP-011).
 template <class Scalar>
+void Simplex<Scalar>::Displace(Index j) {
+  position_[j] = -1;
+  if (HasLower(j) || HasUpper(j)) {
+    const bool to_upper =
+        HasUpper(j) && (!HasLower(j) || Traits::Abs(x_[j] - upper_[j]) < Traits::Abs(x_[j] - lower_[j]));
+    status_[j] = to_upper ? VariableStatus::kAtUpper : VariableStatus::kAtLower;
+    x_[j] = to_upper ? upper_[j] : lower_[j];
+  } else {
+    status_[j] = VariableStatus::kFree;  // keeps its current value
+  }
+}
+
+template <class Scalar>
 bool Simplex<Scalar>::Factorize() {
+  if constexpr (kOwnFactor) {
+    // The number type's own factorization of B_0 (LPX-013), columns in the sparsity order below;
+    // a dependent column at position k is replaced by the artificial of a row without a pivot
+    // (LP-011) and the basis factorized again (repairs are rare; each adds an artificial).
+    auto count = [&](Index j) { return j < n_ ? col_start_[j + 1] - col_start_[j] : Index(1); };
+    for (;;) {
+      std::sort(basic_.begin(), basic_.end(), [&](Index a, Index b) {
+        const Index ca = count(a), cb = count(b);
+        return ca < cb || (ca == cb && a < b);
+      });
+      for (Index k = 0; k < m_; ++k) {
+        const Index j = basic_[k];
+        position_[j] = k;
+        if (j < n_) {
+          lu_.col(k) = a_.col(j);
+        } else {
+          lu_.col(k).setZero();
+          lu_(j - n_, k) = Scalar(1);
+        }
+      }
+      const Index k = basis_factor_.Factorize(lu_);
+      if (k < 0) break;
+      const auto& rows = basis_factor_.row_order();
+      Index p = -1;
+      for (Index i = k; i < m_ && p < 0; ++i)
+        if (position_[n_ + rows[i]] < 0) p = i;
+      if (p < 0) return false;  // cannot happen: counted in LP-011
+      const Index artificial = n_ + rows[p];
+      Displace(basic_[k]);
+      basic_[k] = artificial;
+      position_[artificial] = k;
+      status_[artificial] = VariableStatus::kBasic;
+      ++repairs_;
+    }
+    eta_count_ = 0;
+    factor_valid_ = true;
+    ++refactorizations_;
+    return true;
+  }
   if constexpr (Traits::kExact) {
     // Exact pivots need only be nonzero, so order for sparsity instead of size: sparse basis
     // columns first (artificials and slacks, then the block-local columns, the coupling columns
@@ -348,18 +411,8 @@ bool Simplex<Scalar>::Factorize() {
       for (Index i = k; i < m_ && p < 0; ++i)
         if (position_[n_ + perm_[i]] < 0) p = i;
       if (p < 0) return false;  // cannot happen: counted in LP-011
-      const Index displaced = basic_[k];
       const Index artificial = n_ + perm_[p];
-      position_[displaced] = -1;
-      if (HasLower(displaced) || HasUpper(displaced)) {
-        const bool to_upper = HasUpper(displaced) &&
-                              (!HasLower(displaced) || Traits::Abs(x_[displaced] - upper_[displaced]) <
-                                                           Traits::Abs(x_[displaced] - lower_[displaced]));
-        status_[displaced] = to_upper ? VariableStatus::kAtUpper : VariableStatus::kAtLower;
-        x_[displaced] = to_upper ? upper_[displaced] : lower_[displaced];
-      } else {
-        status_[displaced] = VariableStatus::kFree;  // keeps its current value
-      }
+      Displace(basic_[k]);
       basic_[k] = artificial;
       position_[artificial] = k;
       status_[artificial] = VariableStatus::kBasic;
@@ -403,6 +456,18 @@ bool Simplex<Scalar>::Factorize() {
 // v ← B⁻¹ v: B_0⁻¹ = U⁻¹ L⁻¹ P, then the etas in the order they were added.
 template <class Scalar>
 void Simplex<Scalar>::Ftran(Vector& v) {
+  if constexpr (kOwnFactor) {
+    basis_factor_.Solve(v);
+    for (int e = 0; e < eta_count_; ++e) {
+      const Index r = eta_row_[e];
+      const Scalar t = v[r] / eta_alpha_(r, e);
+      if (t != Scalar(0))
+        for (Index i = 0; i < m_; ++i)
+          if (eta_alpha_(i, e) != Scalar(0)) v[i] -= t * eta_alpha_(i, e);
+      v[r] = t;
+    }
+    return;
+  }
   Vector& w = work_;
   for (Index k = 0; k < m_; ++k) w[k] = v[perm_[k]];
   if constexpr (Traits::kExact) {
@@ -461,6 +526,10 @@ void Simplex<Scalar>::Btran(Vector& v) {
       for (Index i = 0; i < m_; ++i)
         if (i != r && eta_alpha_(i, e) != Scalar(0) && v[i] != Scalar(0)) sum -= eta_alpha_(i, e) * v[i];
       v[r] = sum / eta_alpha_(r, e);
+    }
+    if constexpr (kOwnFactor) {
+      basis_factor_.SolveTransposed(v);
+      return;
     }
     Vector& w = work_;
     for (Index k = 0; k < m_; ++k) {
@@ -614,7 +683,7 @@ typename Simplex<Scalar>::Index Simplex<Scalar>::EstimatedEntering(bool phase1, 
     }
   }
   if (q < 0) return -1;
-  const Scalar d = (phase1 ? Scalar(0) : cost_[q]) - ColumnDot(q, y_);
+  const Scalar d = PhaseReducedCost(q, phase1);
   const VariableStatus st = status_[q];
   const bool eligible = (st == VariableStatus::kAtLower && d < -tau) || (st == VariableStatus::kAtUpper && d > tau) ||
                         (st == VariableStatus::kFree && Traits::Abs(d) > tau);
@@ -653,6 +722,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     factor_valid_ = false;
   }
   refactorizations_ = repairs_ = 0;
+  factor_holds_y_ = false;
   for (Index j = 0; j < total_; ++j) devex_weight_[j] = Scalar(1);
   const bool devex = options_.pricing == Pricing::kDevex;
   max_residual_ = 0.0;
@@ -716,6 +786,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     PhaseCosts(&phase1);
     y_ = basic_cost_;
     Btran(y_);
+    factor_holds_y_ = kOwnFactor;
 
     // Pricing: Dantzig (largest |d_j|) or Bland (smallest eligible index).
     const bool bland = options_.pricing == Pricing::kBland ||
@@ -783,7 +854,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
         if constexpr (Traits::kExact) {
           if (filter && ruled_out(j, st)) continue;
         }
-        if constexpr (!decltype(dense)::value) d_[j] = (phase1 ? Scalar(0) : cost_[j]) - ColumnDot(j, y_);
+        if constexpr (!decltype(dense)::value) d_[j] = PhaseReducedCost(j, phase1);
         const Scalar dj = d_[j];
         const bool eligible = (st == VariableStatus::kAtLower && dj < -tau) ||
                               (st == VariableStatus::kAtUpper && dj > tau) ||
@@ -961,6 +1032,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
       // (an exact type has nothing to check; it computes the row only for the Devex weights).
       for (Index i = 0; i < m_; ++i) rho_[i] = Scalar(0);
       rho_[r] = Scalar(1);
+      factor_holds_y_ = false;
       Btran(rho_);
       const Scalar check = ColumnDot(q, rho_);
       if (Traits::Abs(check - alpha_[r]) > options_.pivot_agreement_tolerance * (Scalar(1) + Traits::Abs(alpha_[r])) &&
@@ -1047,7 +1119,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     if (!priced_phase2) PriceAll(false);  // cost_ holds c for the structural columns
     for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = d_[j];
   } else {
-    for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = problem_.c[j] - ColumnDot(j, y_);
+    for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = PhaseReducedCost(j, false);  // cost_ = c here
   }
   s.farkas.resize(m_);
   s.farkas.setZero();
