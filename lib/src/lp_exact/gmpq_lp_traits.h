@@ -48,6 +48,8 @@ struct LpScalarTraits<CGAL::Gmpq> {
   static Q ResidualTolerance() { return Q(0); }
   static Q PivotAgreementTolerance() { return Q(0); }
   static Q DegenerateStepTolerance() { return Q(0); }
+  /// A fresh fraction-free factorization costs less than applying rational etas (LPX-013).
+  static int RefactorInterval() { return 1; }
   static double CertificateTolerance() { return 0.0; }
 
  private:

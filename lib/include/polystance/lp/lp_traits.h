@@ -36,6 +36,8 @@ struct LpScalarTraits<double> {
   static double ResidualTolerance() { return 1e-9; }
   static double PivotAgreementTolerance() { return 1e-7; }
   static double DegenerateStepTolerance() { return 1e-12; }
+  /// Default Options::refactor_interval: eta updates between factorizations.
+  static int RefactorInterval() { return 64; }
   /// An infeasible verdict needs a Farkas certificate with relative gap above this (LP-008).
   static double CertificateTolerance() { return 1e-9; }
 };

@@ -67,7 +67,7 @@ class Simplex {
     /// A pivot is degenerate when its step θ ≤ this · (1 + |x_q|).
     Scalar degenerate_step_tolerance = Traits::DegenerateStepTolerance();
     /// Eta updates before a scheduled refactorization (B = LU after this many basis changes).
-    int refactor_interval = 64;
+    int refactor_interval = Traits::RefactorInterval();
     /// ‖B x_B − (b − N x_N)‖∞ is recomputed every this many iterations (and after optimality).
     int residual_check_interval = 16;
     /// Bland's rule (smallest index enters and leaves) after this many consecutive degenerate
@@ -147,6 +147,8 @@ class Simplex {
   bool IsFixed(Index j) const { return !(lower_[j] < upper_[j]); }
   bool HasLower(Index j) const { return Traits::IsFinite(lower_[j]); }
   bool HasUpper(Index j) const { return Traits::IsFinite(upper_[j]); }
+  Scalar RelaxedLower(Index j, const Scalar& delta) const;
+  Scalar RelaxedUpper(Index j, const Scalar& delta) const;
   Scalar ColumnDot(Index j, const Vector& v) const;
   // d_j = c_j − A_jᵀy_ (0 − … in phase 1); kOwnFactor: from the factor's integer image of y_.
   Scalar PhaseReducedCost(Index j, bool phase1);

@@ -625,6 +625,24 @@ Scalar Simplex<Scalar>::DualResidual() const {
   return res / (Scalar(1) + scale);
 }
 
+// l_j − δ(1 + |l_j|) and u_j + δ(1 + |u_j|); the bounds themselves when an exact type has δ = 0
+// (no rational arithmetic).
+template <class Scalar>
+Scalar Simplex<Scalar>::RelaxedLower(Index j, const Scalar& delta) const {
+  if constexpr (Traits::kExact) {
+    if (delta == Scalar(0)) return lower_[j];
+  }
+  return lower_[j] - delta * (Scalar(1) + Traits::Abs(lower_[j]));
+}
+
+template <class Scalar>
+Scalar Simplex<Scalar>::RelaxedUpper(Index j, const Scalar& delta) const {
+  if constexpr (Traits::kExact) {
+    if (delta == Scalar(0)) return upper_[j];
+  }
+  return upper_[j] + delta * (Scalar(1) + Traits::Abs(upper_[j]));
+}
+
 // Phase costs of the basic variables: −1 below its lower bound, +1 above its upper bound, 0
 // otherwise (composite phase 1); the true costs when every basic variable is feasible.
 template <class Scalar>
@@ -636,11 +654,11 @@ Scalar Simplex<Scalar>::PhaseCosts(bool* phase1) {
     const Index j = basic_[k];
     const Scalar xj = x_[j];
     basic_cost_[k] = Scalar(0);
-    if (HasLower(j) && xj < lower_[j] - delta * (Scalar(1) + Traits::Abs(lower_[j]))) {
+    if (HasLower(j) && xj < RelaxedLower(j, delta)) {
       basic_cost_[k] = Scalar(-1);
       infeasibility += lower_[j] - xj;
       *phase1 = true;
-    } else if (HasUpper(j) && xj > upper_[j] + delta * (Scalar(1) + Traits::Abs(upper_[j]))) {
+    } else if (HasUpper(j) && xj > RelaxedUpper(j, delta)) {
       basic_cost_[k] = Scalar(1);
       infeasibility += xj - upper_[j];
       *phase1 = true;
@@ -924,8 +942,8 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
       if (Traits::Abs(alpha_[i]) <= pivot_floor) return false;
       const Index j = basic_[i];
       const Scalar xj = x_[j];
-      const bool below = HasLower(j) && xj < lower_[j] - delta * (Scalar(1) + Traits::Abs(lower_[j]));
-      const bool above = HasUpper(j) && xj > upper_[j] + delta * (Scalar(1) + Traits::Abs(upper_[j]));
+      const bool below = HasLower(j) && xj < RelaxedLower(j, delta);
+      const bool above = HasUpper(j) && xj > RelaxedUpper(j, delta);
       Scalar bound;
       if (a > Scalar(0)) {  // x_j decreases
         if (above) {
@@ -971,7 +989,24 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     Scalar theta(0);
     Scalar ratio, relaxed;
     bool to_upper = false;
-    if (options_.harris_ratio_test && !bland) {
+    // Exact arithmetic with δ = 0: Harris' bound θ_max is the minimum ratio itself, so one pass
+    // picks the same row (the first of largest |α_i| among the minimum ratios) with half the
+    // exact divisions.
+    bool one_pass = false;
+    if constexpr (Traits::kExact) one_pass = options_.harris_ratio_test && !bland && delta == Scalar(0);
+    if (one_pass) {
+      Scalar best_alpha(0);
+      for (Index i = 0; i < m_; ++i) {
+        if (!blocking(i, &ratio, &relaxed, &to_upper)) continue;
+        const bool smaller = r < 0 || ratio < theta;
+        if (smaller || (ratio == theta && Traits::Abs(alpha_[i]) > best_alpha)) {
+          best_alpha = Traits::Abs(alpha_[i]);
+          r = i;
+          theta = ratio;
+          leave_to_upper = to_upper;
+        }
+      }
+    } else if (options_.harris_ratio_test && !bland) {
       bool any = false;
       Scalar theta_max(0);
       for (Index i = 0; i < m_; ++i) {
