@@ -90,6 +90,46 @@ TEST(FractionFreeLu, LPX_013_SolvesAreExactOnRandomBases) {
   EXPECT_GE(nonsingular, 20);
 }
 
+TEST(FractionFreeLu, LPX_013_ReducedCostsOverTheDualsCommonDenominator) {
+  std::mt19937 rng(21);
+  FractionFreeLu lu;
+  const int m = 12, n = 30;
+  // A sparse m × n, compressed by column as Simplex stores it.
+  std::vector<Eigen::Index> start{0}, row;
+  std::vector<Q> value;
+  std::bernoulli_distribution keep(0.35);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < m; ++i)
+      if (keep(rng) || j == 0) {
+        row.push_back(i);
+        value.push_back(RandomEntry(rng));
+      }
+    start.push_back(static_cast<Eigen::Index>(row.size()));
+  }
+  lu.SetColumns(start, row, value);
+  int checked = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const QMatrix b = RandomBasis(rng, m, 3, 2, 0.8);
+    if (lu.Factorize(b) >= 0) continue;
+    QVector y = RandomVector(rng, m);
+    lu.SolveTransposed(y);
+    for (int j = 0; j < n; ++j) {
+      Q c = trial % 3 == 0 ? Q(0) : RandomEntry(rng);
+      Q d = c;
+      for (Eigen::Index p = start[static_cast<std::size_t>(j)]; p < start[static_cast<std::size_t>(j) + 1]; ++p)
+        d -= value[static_cast<std::size_t>(p)] * y[row[static_cast<std::size_t>(p)]];
+      if (j == 1) {  // a column exactly priced out: d = 0 must give sign 0
+        c += -d;
+        d = Q(0);
+      }
+      EXPECT_EQ(lu.ReducedCost(c, j), d) << "trial " << trial << " column " << j;
+      EXPECT_EQ(lu.ReducedCostSign(c, j), CGAL::sign(d)) << "trial " << trial << " column " << j;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 5 * n);
+}
+
 TEST(FractionFreeLu, LPX_013_ReportsTheFirstDependentColumn) {
   std::mt19937 rng(7);
   const int m = 6;

@@ -298,8 +298,7 @@ void FractionFreeLu::SetColumns(const std::vector<Index>& col_start, const std::
   }
 }
 
-FractionFreeLu::Q FractionFreeLu::ReducedCost(const Q& c, Index j) {
-  // A_jᵀy = t/(s_j·D) with t = Σ_p column_value_p·y_row(p): c − that = (c_num·s_j·D − c_den·t)/(c_den·s_j·D).
+void FractionFreeLu::ColumnTimesY(Index j) {
   mpz_set_ui(t_, 0);
   const auto first = static_cast<std::size_t>(column_start_[static_cast<std::size_t>(j)]);
   const auto last = static_cast<std::size_t>(column_start_[static_cast<std::size_t>(j) + 1]);
@@ -307,6 +306,21 @@ FractionFreeLu::Q FractionFreeLu::ReducedCost(const Q& c, Index j) {
     mpz_srcptr y = &y_[static_cast<std::size_t>(column_row_[p])];
     if (mpz_sgn(y) != 0) mpz_addmul(t_, &column_value_[p], y);
   }
+}
+
+int FractionFreeLu::ReducedCostSign(const Q& c, Index j) {
+  ColumnTimesY(j);
+  if (mpz_sgn(t_) == 0) return mpq_sgn(c.mpq());
+  // sign((c_num·s_j·D − c_den·t)/(c_den·s_j·D)) with c_den, s_j > 0: sign of the numerator times sign(D).
+  mpz_mul(scaled_, &column_scale_[static_cast<std::size_t>(j)], y_denominator_);
+  mpz_mul(mpq_numref(out_), mpq_numref(c.mpq()), scaled_);
+  mpz_submul(mpq_numref(out_), mpq_denref(c.mpq()), t_);
+  return mpz_sgn(mpq_numref(out_)) * mpz_sgn(y_denominator_);
+}
+
+FractionFreeLu::Q FractionFreeLu::ReducedCost(const Q& c, Index j) {
+  // A_jᵀy = t/(s_j·D) with t = Σ_p column_value_p·y_row(p): c − that = (c_num·s_j·D − c_den·t)/(c_den·s_j·D).
+  ColumnTimesY(j);
   if (mpz_sgn(t_) == 0) return c;
   mpz_mul(scaled_, &column_scale_[static_cast<std::size_t>(j)], y_denominator_);
   mpz_mul(mpq_numref(out_), mpq_numref(c.mpq()), scaled_);

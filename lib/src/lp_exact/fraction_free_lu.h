@@ -59,12 +59,16 @@ class FractionFreeLu {
   /// common denominator, one gcd (instead of one rational product and sum, with their gcds, per
   /// nonzero).
   Q ReducedCost(const Q& c, Index j);
+  /// The sign (−1, 0, 1) of ReducedCost(c, j), without forming the rational.
+  int ReducedCostSign(const Q& c, Index j);
 
  private:
   mpz_ptr A(Index i, Index j) { return &a_[static_cast<std::size_t>(i + j * m_)]; }
   void Reserve(Index m);
   void Clear();
   void CopyColumns(const FractionFreeLu& other);
+  // t_ ← Σ_p column_value_p·y_row(p) over column j.
+  void ColumnTimesY(Index j);
   // Raise *x from elimination level `from` to level `to` (x·p_to/p_from, exact).
   void Lift(mpz_ptr x, Index from, Index to);
   // The integers V = δ·v of *v and δ into u_ (u_[k] from v[rows[k]] when rows is set) and delta_,

@@ -779,6 +779,12 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
 
   for (;;) {
     if (s.iterations >= options_.max_iterations) {
+      if constexpr (kOwnFactor) {
+        if (eta_count_ >= interval) {  // the basic values of the last pivot (see the pivot update)
+          Factorize();
+          ComputeBasicValues();
+        }
+      }
       status = LpStatus::kIterationLimit;
       message = "max_iterations reached";
       break;
@@ -871,6 +877,15 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
         if (st == VariableStatus::kBasic || IsFixed(j)) continue;
         if constexpr (Traits::kExact) {
           if (filter && ruled_out(j, st)) continue;
+        }
+        if constexpr (kOwnFactor) {
+          // τ = 0: the sign of d_j decides eligibility; only an eligible d_j is formed exactly.
+          if (factor_holds_y_ && j < n_ && tau == Scalar(0)) {
+            const int sign = basis_factor_.ReducedCostSign(phase1 ? Scalar(0) : cost_[j], j);
+            if (!((st == VariableStatus::kAtLower && sign < 0) || (st == VariableStatus::kAtUpper && sign > 0) ||
+                  (st == VariableStatus::kFree && sign != 0)))
+              continue;
+          }
         }
         if constexpr (!decltype(dense)::value) d_[j] = PhaseReducedCost(j, phase1);
         const Scalar dj = d_[j];
@@ -1090,10 +1105,15 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     }
 
     const Scalar step = sigma * theta;
+    // kOwnFactor with a refactorization due after this pivot: the next iteration recomputes the
+    // basic values from the fresh factors (also before an iteration-limit exit), so they are not
+    // updated here.
+    const bool basics_recomputed = kOwnFactor && !flip && eta_count_ + 1 >= interval;
     if (step != Scalar(0)) {
       x_[q] += step;
-      for (Index i = 0; i < m_; ++i)
-        if (alpha_[i] != Scalar(0)) x_[basic_[i]] -= step * alpha_[i];
+      if (!basics_recomputed)
+        for (Index i = 0; i < m_; ++i)
+          if (alpha_[i] != Scalar(0)) x_[basic_[i]] -= step * alpha_[i];
     }
     if (flip) {
       const bool was_lower = status_[q] == VariableStatus::kAtLower;
