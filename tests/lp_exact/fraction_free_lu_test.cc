@@ -170,6 +170,15 @@ TEST(FractionFreeLu, LPX_013_IdentityAndPermutation) {
   QVector y = v;
   lu.SolveTransposed(y);
   EXPECT_EQ(Times(p.transpose(), y), v);
+  // A copy solves with the same factors; a moved-to object takes them over.
+  FractionFreeLu copy = lu;
+  QVector xc = v;
+  copy.Solve(xc);
+  EXPECT_EQ(xc, x);
+  FractionFreeLu moved = std::move(copy);
+  QVector xm = v;
+  moved.Solve(xm);
+  EXPECT_EQ(xm, x);
   QVector zero = QVector::Constant(m, Q(0));
   lu.Solve(zero);
   for (int j = 0; j < m; ++j) EXPECT_EQ(zero[j], Q(0));

@@ -28,11 +28,24 @@ FractionFreeLu::~FractionFreeLu() {
 
 FractionFreeLu::FractionFreeLu(const FractionFreeLu& other) { *this = other; }
 
+// A copy holds the same factors, dual image and columns (a Simplex copied with a valid
+// factorization solves with it).
 FractionFreeLu& FractionFreeLu::operator=(const FractionFreeLu& other) {
   if (this == &other) return *this;
-  // The factors are a cache of the basis: a copy starts empty and is refilled by Factorize.
   Clear();
-  if (other.m_ > 0) Reserve(other.m_);
+  if (other.init_) {
+    Reserve(other.m_);
+    auto copy = [](std::vector<__mpz_struct>* to, const std::vector<__mpz_struct>& from) {
+      for (std::size_t i = 0; i < from.size(); ++i) mpz_set(&(*to)[i], &from[i]);
+    };
+    copy(&a_, other.a_);
+    copy(&pivot_, other.pivot_);
+    copy(&scale_, other.scale_);
+    copy(&y_, other.y_);
+    perm_ = other.perm_;
+    level_ = other.level_;
+    mpz_set(y_denominator_, other.y_denominator_);
+  }
   CopyColumns(other);
   return *this;
 }
@@ -41,10 +54,27 @@ FractionFreeLu::FractionFreeLu(FractionFreeLu&& other) noexcept { *this = std::m
 
 FractionFreeLu& FractionFreeLu::operator=(FractionFreeLu&& other) noexcept {
   if (this == &other) return *this;
-  Clear();
-  if (other.m_ > 0) Reserve(other.m_);
-  CopyColumns(other);
-  other.Clear();
+  // Ownership of every integer moves with the vectors and the swapped scalars.
+  std::swap(m_, other.m_);
+  a_.swap(other.a_);
+  pivot_.swap(other.pivot_);
+  scale_.swap(other.scale_);
+  u_.swap(other.u_);
+  z_.swap(other.z_);
+  y_.swap(other.y_);
+  column_value_.swap(other.column_value_);
+  column_scale_.swap(other.column_scale_);
+  column_start_.swap(other.column_start_);
+  column_row_.swap(other.column_row_);
+  perm_.swap(other.perm_);
+  level_.swap(other.level_);
+  std::swap(delta_[0], other.delta_[0]);
+  std::swap(t_[0], other.t_[0]);
+  std::swap(det_delta_[0], other.det_delta_[0]);
+  std::swap(y_denominator_[0], other.y_denominator_[0]);
+  std::swap(scaled_[0], other.scaled_[0]);
+  std::swap(out_[0], other.out_[0]);
+  std::swap(init_, other.init_);
   return *this;
 }
 
