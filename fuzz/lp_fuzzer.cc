@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "polystance/lp/certificates.h"
+#include "polystance/lp/lp_traits.h"
 #include "polystance/lp/simplex.h"
 #include "polystance/testing/lp_random.h"
 
@@ -58,20 +59,34 @@ bool OptimalEvidence(const LpProblem<double>& p, const Eigen::VectorXd& x, const
   const bool costs_resolved = !raw || cmax <= 1e8 * cmin;
   const auto check = polystance::CheckOptimality(p, x, y);
   const double tol = raw ? 1e-6 : 1e-8;
-  // A reduced cost within τ counts as zero (LP-010), so the objective is fixed only within
-  // τ·Σ_j spread_j: the range of a boxed x_j, else |x_j − its finite bound|, else |x_j| (a free
-  // x_j kept nonbasic at its value by a basis repair, corpus regression_warm_gap_free_nonbasic).
-  double spread = 0.0;
+  // A reduced cost within τ, or within its rounding floor, counts as zero (LP-010), so the
+  // objective is fixed only within Σ_j max(τ, floor_j)·spread_j: spread_j the range of a boxed x_j,
+  // else |x_j − its finite bound|, else |x_j| (a free x_j kept nonbasic at its value by a basis
+  // repair, corpus regression_warm_gap_free_nonbasic). floor_j = (k_j + 1)·2⁻⁵²·(|c_j| +
+  // ‖y'‖∞·‖(RA)_j‖₁) on the solver's equilibrated rows R (y' = y/R, the duals it priced with).
+  const double tau = Solver::Options().optimality_tolerance * std::max(1.0, p.c.size() ? p.c.cwiseAbs().maxCoeff() : 0.0);
+  Eigen::VectorXd row_scale(p.rows());
+  double y_scaled = 0.0;
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    row_scale[i] = polystance::LpScalarTraits<double>::RowScale(p.A.row(i).cwiseAbs().maxCoeff());
+    y_scaled = std::max(y_scaled, std::abs(y[i] / row_scale[i]));
+  }
+  double allowance = 0.0;
   for (Eigen::Index j = 0; j < p.cols(); ++j) {
     const bool has_lower = std::isfinite(p.lower[j]), has_upper = std::isfinite(p.upper[j]);
-    if (has_lower && has_upper) spread += p.upper[j] - p.lower[j];
-    else if (has_lower) spread += std::abs(x[j] - p.lower[j]);
-    else if (has_upper) spread += std::abs(p.upper[j] - x[j]);
-    else spread += std::abs(x[j]);
+    double spread;
+    if (has_lower && has_upper) spread = p.upper[j] - p.lower[j];
+    else if (has_lower) spread = std::abs(x[j] - p.lower[j]);
+    else if (has_upper) spread = std::abs(p.upper[j] - x[j]);
+    else spread = std::abs(x[j]);
+    double column = 0.0;
+    int nonzeros = 0;
+    for (Eigen::Index i = 0; i < p.rows(); ++i)
+      if (p.A(i, j) != 0.0) column += std::abs(row_scale[i] * p.A(i, j)), ++nonzeros;
+    const double floor = (nonzeros + 1) * 0x1p-52 * (std::abs(p.c[j]) + y_scaled * column);
+    allowance += std::max(tau, floor) * spread;
   }
-  const double tau = Solver::Options().optimality_tolerance * std::max(1.0, p.c.size() ? p.c.cwiseAbs().maxCoeff() : 0.0);
-  const bool gap_ok = !costs_resolved || check.duality_gap <= tol ||
-                      check.objective_gap <= 2.0 * tau * spread * (1.0 + 1e-9);
+  const bool gap_ok = !costs_resolved || check.duality_gap <= tol || check.objective_gap <= 2.0 * allowance * (1.0 + 1e-9);
   return check.primal_residual <= tol && check.bound_violation <= tol && check.dual_infeasibility <= tol && gap_ok;
 }
 
