@@ -158,6 +158,7 @@ class Simplex {
   bool Factorize();
   void Displace(Index j);  // j leaves the basis in a repair: to its nearer finite bound, else free
   void Ftran(Vector& v);  // v ← B⁻¹v
+  void ApplyEtas(Vector& v) const;  // Ftran's eta part: v ← E_k ⋯ E_1 v
   void Btran(Vector& v);  // v ← B⁻ᵀv
   void ComputeBasicValues();
   Scalar BasicResidual();

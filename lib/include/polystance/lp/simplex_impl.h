@@ -458,14 +458,7 @@ template <class Scalar>
 void Simplex<Scalar>::Ftran(Vector& v) {
   if constexpr (kOwnFactor) {
     basis_factor_.Solve(v);
-    for (int e = 0; e < eta_count_; ++e) {
-      const Index r = eta_row_[e];
-      const Scalar t = v[r] / eta_alpha_(r, e);
-      if (t != Scalar(0))
-        for (Index i = 0; i < m_; ++i)
-          if (eta_alpha_(i, e) != Scalar(0)) v[i] -= t * eta_alpha_(i, e);
-      v[r] = t;
-    }
+    ApplyEtas(v);
     return;
   }
   Vector& w = work_;
@@ -484,14 +477,7 @@ void Simplex<Scalar>::Ftran(Vector& v) {
         if (lu_(i, k) != Scalar(0)) w[i] -= w[k] * lu_(i, k);
     }
     v = w;
-    for (int e = 0; e < eta_count_; ++e) {
-      const Index r = eta_row_[e];
-      const Scalar t = v[r] / eta_alpha_(r, e);
-      if (t != Scalar(0))
-        for (Index i = 0; i < m_; ++i)
-          if (eta_alpha_(i, e) != Scalar(0)) v[i] -= t * eta_alpha_(i, e);
-      v[r] = t;
-    }
+    ApplyEtas(v);
     return;
   }
   for (Index k = 0; k < m_; ++k) {
@@ -506,11 +492,24 @@ void Simplex<Scalar>::Ftran(Vector& v) {
     w.head(k) -= wk * lu_.col(k).head(k);
   }
   v = w;
+  ApplyEtas(v);
+}
+
+// v ← E_k ⋯ E_1 v, the etas in the order they were added: E v has t = v_r/α_r at r and
+// v_i − α_i t elsewhere. An exact type skips the zeros of α entry by entry.
+template <class Scalar>
+void Simplex<Scalar>::ApplyEtas(Vector& v) const {
   for (int e = 0; e < eta_count_; ++e) {
-    // E v: t = v_r/α_r at r, v_i − α_i t elsewhere.
     const Index r = eta_row_[e];
     const Scalar t = v[r] / eta_alpha_(r, e);
-    if (t != Scalar(0)) v -= t * eta_alpha_.col(e);
+    if (t != Scalar(0)) {
+      if constexpr (Traits::kExact) {
+        for (Index i = 0; i < m_; ++i)
+          if (eta_alpha_(i, e) != Scalar(0)) v[i] -= t * eta_alpha_(i, e);
+      } else {
+        v -= t * eta_alpha_.col(e);
+      }
+    }
     v[r] = t;
   }
 }
