@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "polystance/core/samples.h"
 #include "polystance/core/scenario_io.h"
@@ -29,6 +30,13 @@ double MaxViolation(const geometry::Polytope3d& p, const Vec3& c) {
   double worst = -INFINITY;
   for (const auto& h : p.halfspaces) worst = std::max(worst, geometry::Dot(h.normal, geometry::FromEigen<double>(c)) - h.offset);
   return worst;
+}
+
+// A scenario of tests/data/regressions/ (a random set that once failed, kept as data).
+Scenario Regression(const std::string& name) {
+  const auto loaded = LoadScenarioFromFile(std::string(POLYSTANCE_SOURCE_DIR) + "/tests/data/regressions/" + name + ".json");
+  if (!loaded.ok()) throw std::runtime_error(name + ": " + loaded.ProblemReport());
+  return *loaded.scenario;
 }
 
 TEST(RobustPolyhedron, RPH_001_FlatSquareMatchesTheClosedForm) {
@@ -198,10 +206,7 @@ TEST(RobustPolyhedron, RPH_010_LP_010_RegressionPhaseOneDoesNotPriceRoundingNois
   // Random set 5859 of bench/projection_bench's sweep (seed 20261214): at τ = 1e−12 every cold
   // support LP cycled in phase 1 between two columns whose |d_j| ≈ 1e−12 lay below the rounding of
   // d_j itself (‖y‖∞ ≈ 1.4e4): 200000 iterations and numerical_failure.
-  const auto loaded = LoadScenarioFromFile(std::string(POLYSTANCE_SOURCE_DIR) +
-                                           "/tests/data/regressions/phase1_rounding_noise_cycle.json");
-  ASSERT_TRUE(loaded.ok()) << loaded.ProblemReport();
-  const Scenario& s = *loaded.scenario;
+  const Scenario s = Regression("phase1_rounding_noise_cycle");
   Simplex<double>::Options tight;  // phase 1 at 1e−12 too: what the support LPs did before τ₁
   tight.optimality_tolerance = tight.phase1_tolerance = 1e-12;
   RobustLp cold(RobustModel(s, s.stances[0]), tight);
@@ -229,10 +234,7 @@ TEST(RobustPolyhedron, RPH_011_LP_010_RegressionDegeneratePhaseOneAtTheSupportTo
   // Random set 8409 of the projection sweep (seed 20261214), an empty set: with phase 1 at the
   // support LPs' τ = 1e−12 the first support LP cycled through degenerate Bland pivots (and basis
   // repairs) to the iteration cap; phase 1 at τ₁ = 1e−9 ends infeasible with a proof.
-  const auto loaded = LoadScenarioFromFile(std::string(POLYSTANCE_SOURCE_DIR) +
-                                           "/tests/data/regressions/phase1_degenerate_empty.json");
-  ASSERT_TRUE(loaded.ok()) << loaded.ProblemReport();
-  const Scenario& s = *loaded.scenario;
+  const Scenario s = Regression("phase1_degenerate_empty");
   const RobustPolyhedronOptions defaults;
   EXPECT_EQ(defaults.lp.phase1_tolerance, 1e-9);
   RobustLp lp(RobustModel(s, s.stances[0]), defaults.lp);
@@ -250,10 +252,7 @@ TEST(RobustPolyhedron, RPH_011_LP_010_RegressionDegeneratePhaseOneAtTheSupportTo
 TEST(RobustPolyhedron, RPH_005_RegressionStalledPhaseOneOfTheSupportLp) {
   // Found by the random sweep of bench/projection_bench: the first support LP stalled for 100000
   // degenerate phase-1 pivots under Harris' ratio test.
-  const auto loaded = LoadScenarioFromFile(std::string(POLYSTANCE_SOURCE_DIR) +
-                                           "/tests/data/regressions/stalled_phase1_three_surfaces.json");
-  ASSERT_TRUE(loaded.ok()) << loaded.ProblemReport();
-  const Scenario& s = *loaded.scenario;
+  const Scenario s = Regression("stalled_phase1_three_surfaces");
   RobustPolyhedronOptions o;
   o.projection.precision = 1e-2;
   const auto r = ComputeRobustPolyhedron(s, 0, o);
