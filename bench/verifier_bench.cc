@@ -7,6 +7,7 @@
 //   POLYSTANCE_SWEEP_METHOD=projection|prisms|both the method on the random sets (default both);
 //   POLYSTANCE_VERIFY_SAMPLES=0 skips the sample scenarios;
 //   POLYSTANCE_CERTIFICATION_MARGIN=δ the floating path's margin (default: the option's default).
+//   POLYSTANCE_VERIFY_STATUS=s verifies only the floating results of status s (e.g. degenerate).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -88,10 +89,14 @@ void DoneWhenReport(benchmark::State& state) {
     // over processes (same sets: the generator is seeded once for all count).
     const char* first_env = std::getenv("POLYSTANCE_VERIFY_FIRST");
     const std::size_t first = first_env ? static_cast<std::size_t>(std::max(0, std::atoi(first_env))) : 0;
+    // POLYSTANCE_VERIFY_STATUS = s verifies only the floating results of status s (e.g.
+    // degenerate), to re-check one kind of claim without the cost of the others.
+    const char* status_env = std::getenv("POLYSTANCE_VERIFY_STATUS");
     for (std::size_t n = first; n < sets.size(); ++n)
       for (PolyhedronMethod method : {PolyhedronMethod::kProjection, PolyhedronMethod::kPrisms}) {
         if (methods != "both" && methods != ToString(method)) continue;
         const RobustPolyhedron r = ComputeRobustPolyhedron(sets[n], 0, Floating(method));
+        if (status_env && std::string(status_env) != ToString(r.status())) continue;
         random.Add("random set " + std::to_string(n) + "/" + ToString(method), r, VerifyRobustPolyhedron(sets[n], 0, r));
         if (random.polyhedra % 10 == 0) {  // a running tally, so that a long sweep shows progress
           std::printf("  ... %d random polyhedra, %d certified\n", random.polyhedra, random.certified);

@@ -186,6 +186,7 @@ int RunVerify(const VerifyOptions& o) {
     nlohmann::json p = {{"stance", c.stance}, {"status", ToString(c.status)}, {"certified", v.certified},
                         {"message", v.message}};
     if (!v.emptiness_gap.empty()) p["emptiness_gap"] = v.emptiness_gap;
+    if (v.nonemptiness_checked) p["nonempty_point"] = v.nonempty_point;
     if (o.witnesses) p["witnesses"] = WitnessJson(v);
     polyhedra.push_back(p);
     if (o.format == Format::kText) std::cout << c.stance << ": " << v.BriefReport() << "\n";

@@ -100,6 +100,23 @@ TEST(VerifyCli, CLI_020_TamperedVertexIsNotCertifiedAndNamed) {
   EXPECT_NE(lowered.out.find("halfspace_invalid"), std::string::npos) << lowered.out;
 }
 
+// A `degenerate` claim has no inner vertex to prove S ≠ ∅: the verifier proves it by an exact
+// point (`nonempty_point`), and an empty S would fail as `empty_set` (VER-008).
+TEST(VerifyCli, CLI_020_DegenerateClaimGetsAnExactNonemptyPoint) {
+  nlohmann::json result = Polyhedron("sample:flat_square");
+  result["status"] = "degenerate";
+  result["inner"]["vertices"] = nlohmann::json::array();
+  result["outer"]["halfspaces"] = nlohmann::json::array();
+  result["outer"]["box_halfspaces"] = nlohmann::json::array();
+  const CliRun run = Polystance("verify " + Write("degenerate.json", result.dump()) + " sample:flat_square");
+  EXPECT_EQ(run.status, 0) << run.out << run.err;
+  const auto report = nlohmann::json::parse(run.out);
+  EXPECT_EQ(report["certified"], true) << report.dump(2);
+  ASSERT_EQ(report["polyhedra"].size(), 1u);
+  ASSERT_TRUE(report["polyhedra"][0].contains("nonempty_point")) << report.dump(2);
+  EXPECT_EQ(report["polyhedra"][0]["nonempty_point"].size(), 3u);
+}
+
 TEST(VerifyCli, CLI_020_MalformedInputExitsTwoNamingTheField) {
   const nlohmann::json good = Polyhedron("sample:flat_square");
   struct Case {

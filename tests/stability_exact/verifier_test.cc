@@ -9,6 +9,7 @@
 #include <string>
 
 #include "polystance/stability/robust_lp.h"
+#include "polystance/stability_exact/exact_polyhedron.h"
 #include "polystance/testing/random_stances.h"
 #include "polystance/testing/scenario_builders.h"
 
@@ -141,6 +142,7 @@ TEST(Verifier, VER_005_FailureKindsHaveSnakeCaseNamesAndOptionsAreValidated) {
   EXPECT_STREQ(ToString(VerificationFailureKind::kHalfspaceInvalid), "halfspace_invalid");
   EXPECT_STREQ(ToString(VerificationFailureKind::kNotContained), "not_contained");
   EXPECT_STREQ(ToString(VerificationFailureKind::kNotEmpty), "not_empty");
+  EXPECT_STREQ(ToString(VerificationFailureKind::kEmptySet), "empty_set");
   EXPECT_STREQ(ToString(VerificationFailureKind::kInvalidHalfspace), "invalid_halfspace");
   EXPECT_STREQ(ToString(VerificationFailureKind::kExactSolveFailed), "exact_solve_failed");
   VerifierOptions bad;
@@ -173,6 +175,57 @@ TEST(Verifier, VER_006_EmptinessIsCertifiedByAnExactFarkasGap) {
   const PolyhedronVerification wrong = VerifyEmptiness(RobustModel(s, s.stances[0]));
   EXPECT_FALSE(wrong.certified);
   EXPECT_EQ(CountKind(wrong, VerificationFailureKind::kNotEmpty), 1);
+}
+
+// A nonempty claim with no inner vertex must prove S ≠ ∅ (VER-008): the flat square's S is
+// nonempty, so an `ok` or `degenerate` claim with nothing else passes with an exact point of S.
+TEST(Verifier, VER_008_NonemptyClaimWithoutVerticesIsProvedByAnExactPoint) {
+  const Scenario s = Flat();
+  const RobustModel model(s, s.stances[0]);
+  for (ProjectionStatus status : {ProjectionStatus::kDegenerate, ProjectionStatus::kOk}) {
+    const PolyhedronVerification v = VerifyClaim(model, status, {}, {});
+    EXPECT_TRUE(v.certified) << v.BriefReport();
+    EXPECT_TRUE(v.nonemptiness_checked);
+    EXPECT_EQ(v.exact_lps, 1);
+    EXPECT_NE(v.message.find("S is nonempty"), std::string::npos) << v.message;
+    // The point is robust: the vertex check agrees on its double (a vertex of the square's S may
+    // round outside it, so the check is on the point pulled 1e−6 towards the centre of S).
+    const Vec3 c = v.nonempty_point_value + 1e-6 * (Vec3(0, 0, 0.5) - v.nonempty_point_value);
+    EXPECT_TRUE(VerifyPolyhedron(model, {c}, {}).certified) << c.transpose();
+  }
+  // With an inner vertex the vertex is the proof: no extra LP.
+  const PolyhedronVerification with_vertex = VerifyClaim(model, ProjectionStatus::kDegenerate, {Vec3(0, 0, 0.5)}, {});
+  EXPECT_TRUE(with_vertex.certified) << with_vertex.BriefReport();
+  EXPECT_FALSE(with_vertex.nonemptiness_checked);
+  EXPECT_EQ(with_vertex.exact_lps, 1);
+}
+
+// Regression (EXP-004's agreement report, random sets 216 and 908 at ε = 1e−2; also at the
+// default options): S is exactly empty, by an exact Farkas gap of ~1e−9 relative, yet the floating
+// LPs find points within their primal tolerance, all at one spot, so the floating result is
+// `degenerate` (dimension 0). It has no inner vertex and no outer halfspace, and was certified
+// vacuously; now the verifier finds S empty and refuses it (VER-008, a known limitation of the
+// floating path: emptiness below its tolerance is invisible to it). The exact path says `empty`.
+TEST(Verifier, VER_008_EXP_003_DegenerateClaimOnAnExactlyEmptySetIsRefusedRegression) {
+  const std::vector<Scenario> sets = testing::RandomStanceScenarios(20261215, 909);
+  for (int index : {216, 908}) {
+    SCOPED_TRACE("random set " + std::to_string(index));
+    const Scenario& s = sets[static_cast<std::size_t>(index)];
+    const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0);
+    ASSERT_EQ(r.status(), ProjectionStatus::kDegenerate);
+    EXPECT_TRUE(r.projection.inner.vertices.empty());
+    const PolyhedronVerification v = VerifyRobustPolyhedron(s, 0, r);
+    EXPECT_FALSE(v.certified) << v.BriefReport();
+    ASSERT_EQ(CountKind(v, VerificationFailureKind::kEmptySet), 1) << v.BriefReport();
+    EXPECT_GT(v.failures.front().excess_value, 0.0);
+    EXPECT_FALSE(v.nonemptiness_checked);
+    const PolyhedronVerification empty = VerifyEmptiness(RobustModel(s, s.stances[0]));
+    EXPECT_TRUE(empty.certified) << empty.BriefReport();
+    EXPECT_EQ(empty.emptiness_gap, v.failures.front().excess);
+    ExactPolyhedronOptions eo;
+    eo.projection.precision = 1e-2;
+    EXPECT_EQ(ComputeExactPolyhedron(s, 0, eo).status, ProjectionStatus::kEmpty);
+  }
 }
 
 // Regression (VER-009's 1,000-set sweep, random set 990, projection): a warm support LP stopped

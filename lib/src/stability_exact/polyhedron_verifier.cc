@@ -129,6 +129,7 @@ const char* ToString(VerificationFailureKind kind) {
     case VerificationFailureKind::kHalfspaceInvalid: return "halfspace_invalid";
     case VerificationFailureKind::kNotContained: return "not_contained";
     case VerificationFailureKind::kNotEmpty: return "not_empty";
+    case VerificationFailureKind::kEmptySet: return "empty_set";
     case VerificationFailureKind::kInvalidHalfspace: return "invalid_halfspace";
     case VerificationFailureKind::kExactSolveFailed: return "exact_solve_failed";
   }
@@ -287,30 +288,55 @@ PolyhedronVerification VerifyPolyhedron(const RobustModel& model, const std::vec
   return out;
 }
 
-PolyhedronVerification VerifyEmptiness(const RobustModel& model, const VerifierOptions& options) {
-  const auto start = Clock::now();
-  PolyhedronVerification out;
-  if (InvalidOptions(options, &out)) return out;
+namespace {
+
+// Whether S = P ∩ box is empty, exactly: the support LP with the exact box and a zero objective
+// (VER-006, VER-008). Infeasible ⇒ *gap is the exact Farkas gap; feasible ⇒ point is a c ∈ S.
+// Returns false, with a kExactSolveFailed failure in *out, when the exact simplex gives no verdict.
+bool DecideEmptiness(const RobustModel& model, const VerifierOptions& options, PolyhedronVerification* out,
+                     bool* empty, std::string* gap, std::array<Q, 3>* point) {
   ExactLp lp(BuildRobustLp(model, RobustLpKind::kSupport), options.exact, options.lp);
   SetExactBox(model, &lp);
   lp.SetObjective(Eigen::VectorXd::Zero(lp.cols()));
   const ExactLpResult r = lp.Solve();
-  Count(r, &out);
-  if (r.status == LpStatus::kInfeasible) {
-    out.emptiness_gap = r.farkas_gap;
-  } else if (r.status == LpStatus::kOptimal) {
-    Vec3 c;
-    for (int k = 0; k < 3; ++k) c[k] = model.origin()[k] + model.length_scale() * r.x_value[k];
+  Count(r, out);
+  if (r.status == LpStatus::kInfeasible || r.status == LpStatus::kOptimal) {
+    *empty = r.status == LpStatus::kInfeasible;
+    if (*empty) {
+      *gap = r.farkas_gap;
+    } else {
+      for (int k = 0; k < 3; ++k) (*point)[k] = Q(model.origin()[k]) + Q(model.length_scale()) * Q(r.x[k]);
+    }
+    return true;
+  }
+  VerificationFailure f;
+  f.kind = VerificationFailureKind::kExactSolveFailed;
+  f.excess = "0";
+  f.detail = "emptiness: " + r.message;
+  out->failures.push_back(std::move(f));
+  return false;
+}
+
+std::string PointText(const std::array<Q, 3>& c) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "(" << CGAL::to_double(c[0]) << ", " << CGAL::to_double(c[1]) << ", " << CGAL::to_double(c[2]) << ")";
+  return out.str();
+}
+
+}  // namespace
+
+PolyhedronVerification VerifyEmptiness(const RobustModel& model, const VerifierOptions& options) {
+  const auto start = Clock::now();
+  PolyhedronVerification out;
+  if (InvalidOptions(options, &out)) return out;
+  bool empty = false;
+  std::array<Q, 3> point;
+  if (DecideEmptiness(model, options, &out, &empty, &out.emptiness_gap, &point) && !empty) {
     VerificationFailure f;
     f.kind = VerificationFailureKind::kNotEmpty;
     f.excess = "0";
-    f.detail = "claimed empty, but the exact support LP is feasible, e.g. at c ≈ " + Vector3Text(c);
-    out.failures.push_back(std::move(f));
-  } else {
-    VerificationFailure f;
-    f.kind = VerificationFailureKind::kExactSolveFailed;
-    f.excess = "0";
-    f.detail = "emptiness: " + r.message;
+    f.detail = "claimed empty, but the exact support LP is feasible, e.g. at c ≈ " + PointText(point);
     out.failures.push_back(std::move(f));
   }
   Finish(start, &out);
@@ -326,8 +352,36 @@ PolyhedronVerification VerifyClaim(const RobustModel& model, ProjectionStatus st
       return VerifyEmptiness(model, options);
     case ProjectionStatus::kOk:
     case ProjectionStatus::kIterationLimit:
-    case ProjectionStatus::kDegenerate:
-      return VerifyPolyhedron(model, inner_vertices, outer_halfspaces, options);
+    case ProjectionStatus::kDegenerate: {
+      // Each of these claims S ≠ ∅. A robust inner vertex proves it; without one (a degenerate
+      // result has no inner polytope) the claim needs its own proof, or it would pass vacuously.
+      const auto start = Clock::now();
+      PolyhedronVerification out = VerifyPolyhedron(model, inner_vertices, outer_halfspaces, options);
+      if (!inner_vertices.empty() || out.message.rfind("invalid options", 0) == 0) return out;
+      bool empty = false;
+      std::string gap;
+      std::array<Q, 3> point;
+      if (DecideEmptiness(model, options, &out, &empty, &gap, &point)) {
+        out.nonemptiness_checked = !empty;
+        if (empty) {
+          VerificationFailure f;
+          f.kind = VerificationFailureKind::kEmptySet;
+          f.excess = gap;
+          f.excess_value = CGAL::to_double(Q(gap));
+          f.detail = std::string("claimed ") + ToString(status) +
+                     " (a nonempty set), but the exact support LP is infeasible: S is empty, Farkas gap " + gap;
+          out.failures.push_back(std::move(f));
+        } else {
+          for (int k = 0; k < 3; ++k) {
+            out.nonempty_point[k] = Text(point[k]);
+            out.nonempty_point_value[k] = CGAL::to_double(point[k]);
+          }
+        }
+      }
+      Finish(start, &out);
+      if (out.certified) out.message += "; S is nonempty, e.g. c = " + PointText(point) + " exactly robust";
+      return out;
+    }
     default: {
       PolyhedronVerification out;
       out.message = std::string("nothing to verify: status ") + ToString(status) + " claims no polyhedron";

@@ -34,6 +34,7 @@ enum class VerificationFailureKind {
   kHalfspaceInvalid,    ///< the exact max nᵀc over S exceeds the offset
   kNotContained,        ///< an inner vertex violates an outer halfspace: nᵀv > b exactly
   kNotEmpty,            ///< claimed empty, but the exact support LP is feasible
+  kEmptySet,            ///< claimed nonempty with no inner vertex, but the exact support LP is infeasible
   kInvalidHalfspace,    ///< a normal that is zero or not finite, or a non-finite offset
   kExactSolveFailed,    ///< the exact simplex stopped without a verdict (iteration cap)
 };
@@ -89,6 +90,11 @@ struct PolyhedronVerification {
   int fast_certified = 0;          ///< of those, certified from the floating basis or Farkas y
   int fallbacks = 0;               ///< of those, the exact simplex had to pivot
   std::string emptiness_gap;       ///< VerifyEmptiness: the exact Farkas gap > 0
+  /// VerifyClaim of a nonempty status with no inner vertex (VER-008): S ≠ ∅ was proved by the
+  /// exact support LP's feasible point, `nonempty_point` (c, rational strings).
+  bool nonemptiness_checked = false;
+  std::array<std::string, 3> nonempty_point;
+  Vec3 nonempty_point_value = Vec3::Zero();  ///< the same point rounded to double
   std::vector<VertexEvidence> vertex_evidence;
   std::vector<HalfspaceEvidence> halfspace_evidence;
   double time_ms = 0.0;
@@ -107,8 +113,10 @@ PolyhedronVerification VerifyPolyhedron(const RobustModel& model, const std::vec
 PolyhedronVerification VerifyEmptiness(const RobustModel& model, const VerifierOptions& options = {});
 
 /// Verifies what a result of `status` claims (VER-008): kEmpty — VerifyEmptiness; kOk,
-/// kIterationLimit, kDegenerate — VerifyPolyhedron of the given vertices and halfspaces; a status
-/// that claims no polyhedron (kNumericalFailure, kInvalidOptions, kNotRun) is not certified.
+/// kIterationLimit, kDegenerate — VerifyPolyhedron of the given vertices and halfspaces, and, when
+/// there is no inner vertex to prove it (a degenerate result has none), S ≠ ∅ by the exact support
+/// LP (infeasible ⇒ kEmptySet); a status that claims no polyhedron (kNumericalFailure,
+/// kInvalidOptions, kNotRun) is not certified.
 PolyhedronVerification VerifyClaim(const RobustModel& model, ProjectionStatus status,
                                    const std::vector<Vec3>& inner_vertices,
                                    const std::vector<OuterHalfspace>& outer_halfspaces,
