@@ -47,6 +47,7 @@ void Compare(benchmark::State& state, const Scenario& s, std::size_t stance, dou
   state.counters["certified"] = e.support_queries > 0 ? double(e.certified_queries) / e.support_queries : 0.0;
   state.counters["fallbacks"] = e.fallback_queries;
   state.counters["rounded_inner"] = e.rounded_inner_points;
+  state.counters["tetrahedron_proved"] = e.tetrahedron_proved_points;
   state.counters["exact_iterations"] = e.exact_iterations;
   state.counters["exact_lp_ms"] = e.exact_lp_ms;
   state.counters["exact_geometry_ms"] = e.exact_geometry_ms;

@@ -123,11 +123,16 @@ TEST(ExactPolyhedron, EXP_005_ShortCoordinatesKeepTheExactBoundsAtLowerCost) {
   EXPECT_EQ(r.certified_queries + r.fallback_queries, r.support_queries);
   EXPECT_GT(r.rounded_inner_points, 0);
   EXPECT_LE(r.rounded_inner_points, r.support_queries);
+  // Most are proved by a tetrahedron of exact support points, not by a membership LP; the
+  // verifier below rechecks each of them by its own exact LP.
+  EXPECT_GT(r.tetrahedron_proved_points, r.rounded_inner_points / 2);
+  EXPECT_LE(r.tetrahedron_proved_points, r.rounded_inner_points);
   EXPECT_GE(r.outer.volume_value, e.outer.volume_value * (1.0 - 1e-15));
   EXPECT_NEAR(r.outer.volume_value / e.outer.volume_value, 1.0, 1e-6);
   EXPECT_NEAR(r.inner.volume_value / e.inner.volume_value, 1.0, 1e-6);
   EXPECT_GE(r.gap_volume_value, 0.0);
-  if (r.rounded_inner_points == r.support_queries) {
+  ASSERT_EQ(r.rounded_inner_points, r.support_queries);
+  {
     // Every inner vertex is then a double (rounded == exact): the verifier proves each in S.
     const PolyhedronVerification v = VerifyPolyhedron(RobustModel(s, s.stances[0]),
                                                       [&] {

@@ -4,6 +4,8 @@
 
 #include "polystance/stability_exact/exact_polyhedron.h"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -153,35 +155,120 @@ Q RoundUp(const Q& h) {
   return Q(r);
 }
 
+// Exact orientation of the tetrahedron (a, b, c, d): the sign of det[b − a, c − a, d − a].
+int Orientation(const QVec3& a, const QVec3& b, const QVec3& c, const QVec3& d) {
+  const Q det = geometry::Dot(b - a, geometry::Cross(c - a, d - a));
+  return det.sign() == CGAL::POSITIVE ? 1 : (det.sign() == CGAL::NEGATIVE ? -1 : 0);
+}
+
+// x in the closed tetrahedron t, exactly: x replacing any one vertex keeps the orientation (or
+// makes it 0, x on that face). False for a flat t.
+bool InTetrahedron(const QVec3& x, const std::array<const QVec3*, 4>& t) {
+  const int sign = Orientation(*t[0], *t[1], *t[2], *t[3]);
+  if (sign == 0) return false;
+  for (int i = 0; i < 4; ++i) {
+    std::array<const QVec3*, 4> u = t;
+    u[static_cast<std::size_t>(i)] = &x;
+    const int s = Orientation(*u[0], *u[1], *u[2], *u[3]);
+    if (s != 0 && s != sign) return false;
+  }
+  return true;
+}
+
+double Volume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { return (b - a).dot((c - a).cross(d - a)); }
+
+// Proves candidate x_k ∈ S by convexity (EXP-005): x_k in a tetrahedron of four exact support
+// points (each exactly in S) — p_k and a triangle of a face of the double hull of the rounded
+// points that p_k is not on (the fan from p_k over those faces covers the hull). The double
+// barycentric coordinates rank the tetrahedra; the best few are tested exactly. 5 exact 3 × 3
+// determinants instead of an exact membership LP.
+std::vector<bool> ProvedByTetrahedra(const std::vector<QVec3>& points, const std::vector<Vec3>& rounded,
+                                     const std::vector<Vec3>& candidates) {
+  std::vector<bool> proved(points.size(), false);
+  geometry::ConvexHull3<double> hull;
+  std::vector<geometry::Vec3d> hull_points;
+  for (const Vec3& r : rounded) hull_points.push_back(geometry::FromEigen<double>(r));
+  if (points.size() < 4 || hull.Build(hull_points) != geometry::HullStatus::kOk) return proved;
+  struct Triangle {
+    int a, b, c;  // indices into points
+  };
+  std::vector<Triangle> triangles;
+  for (const auto& f : hull.facets())
+    for (std::size_t i = 1; i + 1 < f.vertices.size(); ++i)
+      triangles.push_back({static_cast<int>(hull.source(f.vertices[0])), static_cast<int>(hull.source(f.vertices[i])),
+                           static_cast<int>(hull.source(f.vertices[i + 1]))});
+  constexpr int kTries = 3;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec3& p = rounded[k];
+    const Vec3& x = candidates[k];
+    std::array<std::pair<double, int>, kTries> best;
+    best.fill({-1.0, -1});
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      const Vec3 &a = rounded[static_cast<std::size_t>(triangles[t].a)], &b = rounded[static_cast<std::size_t>(triangles[t].b)],
+                 &c = rounded[static_cast<std::size_t>(triangles[t].c)];
+      if (a == p || b == p || c == p) continue;  // a face through p_k: a flat tetrahedron
+      const double v = Volume6(p, a, b, c);
+      if (!(std::abs(v) > 0.0)) continue;
+      const double score = std::min({Volume6(x, a, b, c) / v, Volume6(p, x, b, c) / v, Volume6(p, a, x, c) / v,
+                                     Volume6(p, a, b, x) / v});
+      if (score <= best[kTries - 1].first) continue;
+      best[kTries - 1] = {score, static_cast<int>(t)};
+      std::sort(best.begin(), best.end(), [](const auto& l, const auto& r) { return l.first > r.first; });
+    }
+    const QVec3 exact_x = ToExact(x);
+    for (const auto& [score, t] : best) {
+      if (t < 0 || score < -1e-6) break;
+      const Triangle& tri = triangles[static_cast<std::size_t>(t)];
+      if (InTetrahedron(exact_x, {&points[k], &points[static_cast<std::size_t>(tri.a)],
+                                  &points[static_cast<std::size_t>(tri.b)], &points[static_cast<std::size_t>(tri.c)]})) {
+        proved[k] = true;
+        break;
+      }
+    }
+  }
+  return proved;
+}
+
 // Inner points with double coordinates (EXP-005): each exact support point p is rounded after a
 // pull of a relative δ towards the centroid g of the points, g + (1 − δ)(p − g), and kept when
-// the exact membership LP (VerifyPolyhedron, VER-002) proves it in S; otherwise p itself is kept.
-// Short coordinates keep the exact hull cheap; every point is exactly in S either way.
-std::vector<QVec3> ShortInnerPoints(const RobustModel& model, const std::vector<QVec3>& points, int* rounded) {
+// it is proved in S — in a tetrahedron of exact support points, else by the exact membership LP
+// (VerifyPolyhedron, VER-002); otherwise p itself is kept. Short coordinates keep the exact hull
+// cheap; every point is exactly in S either way.
+std::vector<QVec3> ShortInnerPoints(const RobustModel& model, const std::vector<QVec3>& points, ExactPolyhedron* stats) {
   constexpr double kPull = 1e-9;
-  std::vector<Vec3> candidates;
+  std::vector<Vec3> rounded, candidates;
   Vec3 g = Vec3::Zero();
   for (const QVec3& p : points) {
-    candidates.emplace_back(CGAL::to_double(p.x), CGAL::to_double(p.y), CGAL::to_double(p.z));
-    g += candidates.back();
+    rounded.emplace_back(CGAL::to_double(p.x), CGAL::to_double(p.y), CGAL::to_double(p.z));
+    g += rounded.back();
   }
   if (!points.empty()) g /= static_cast<double>(points.size());
-  for (Vec3& c : candidates) c = g + (1.0 - kPull) * (c - g);
-  VerifierOptions vo;
-  vo.keep_evidence = false;
-  const PolyhedronVerification v = VerifyPolyhedron(model, candidates, {}, vo);
+  for (const Vec3& r : rounded) candidates.push_back(g + (1.0 - kPull) * (r - g));
+  const std::vector<bool> by_tetrahedra = ProvedByTetrahedra(points, rounded, candidates);
+  std::vector<Vec3> unproved;
+  std::vector<std::size_t> unproved_index;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (!by_tetrahedra[k]) unproved.push_back(candidates[k]), unproved_index.push_back(k);
   std::vector<bool> failed(points.size(), false);
-  for (const VerificationFailure& f : v.failures)
-    if (f.vertex >= 0 && f.vertex < static_cast<int>(points.size())) failed[static_cast<std::size_t>(f.vertex)] = true;
+  if (!unproved.empty()) {
+    VerifierOptions vo;
+    vo.keep_evidence = false;
+    const PolyhedronVerification v = VerifyPolyhedron(model, unproved, {}, vo);
+    for (const VerificationFailure& f : v.failures)
+      if (f.vertex >= 0 && f.vertex < static_cast<int>(unproved.size()))
+        failed[unproved_index[static_cast<std::size_t>(f.vertex)]] = true;
+  }
   std::vector<QVec3> out;
   out.reserve(points.size());
-  *rounded = 0;
+  stats->rounded_inner_points = 0;
+  stats->tetrahedron_proved_points = 0;
   for (std::size_t k = 0; k < points.size(); ++k) {
     if (failed[k]) {
       out.push_back(points[k]);
     } else {
       out.push_back(ToExact(candidates[k]));
-      ++*rounded;
+      ++stats->rounded_inner_points;
+      stats->tetrahedron_proved_points += by_tetrahedra[k] ? 1 : 0;
     }
   }
   return out;
@@ -286,7 +373,7 @@ ExactPolyhedron ComputeExactPolyhedron(const Scenario& scenario, std::size_t sta
     if (p.status == ProjectionStatus::kOk || p.status == ProjectionStatus::kIterationLimit ||
         p.status == ProjectionStatus::kNumericalFailure) {
       geometry::ConvexHull3<Q> hull;
-      if (short_coordinates) points = ShortInnerPoints(oracle.model(), points, &result.rounded_inner_points);
+      if (short_coordinates) points = ShortInnerPoints(oracle.model(), points, &result);
       if (hull.Build(points) == geometry::HullStatus::kOk) {
         result.inner = Export(hull.ToPolytope(), &inner_volume);
       } else if (p.status != ProjectionStatus::kNumericalFailure) {

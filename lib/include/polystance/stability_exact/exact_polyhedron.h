@@ -91,6 +91,8 @@ struct ExactPolyhedron {
   /// kFloatingCertified: inner vertices that are certified double roundings of the exact support
   /// points (the others are the exact points themselves, EXP-005).
   int rounded_inner_points = 0;
+  /// Of those, the ones proved in S by a tetrahedron of exact support points (no membership LP).
+  int tetrahedron_proved_points = 0;
   long exact_iterations = 0;   ///< exact simplex iterations over all queries
   long float_iterations = 0;   ///< floating simplex iterations (kCertified)
   double float_lp_ms = 0.0;    ///< time in the floating LPs (kCertified)
