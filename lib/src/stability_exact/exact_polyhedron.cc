@@ -155,21 +155,52 @@ Q RoundUp(const Q& h) {
   return Q(r);
 }
 
-// Exact orientation of the tetrahedron (a, b, c, d): the sign of det[b − a, c − a, d − a].
-int Orientation(const QVec3& a, const QVec3& b, const QVec3& c, const QVec3& d) {
-  const Q det = geometry::Dot(b - a, geometry::Cross(c - a, d - a));
-  return det.sign() == CGAL::POSITIVE ? 1 : (det.sign() == CGAL::NEGATIVE ? -1 : 0);
+// A point known exactly and by its double: |exact − value|∞ ≤ error (mpq_get_d truncates: within
+// one ulp, ≤ 2⁻⁵² |value| per coordinate; 0 for a double).
+struct FilteredPoint {
+  const QVec3* exact;
+  Vec3 value;
+  double error;
+};
+
+FilteredPoint Filtered(const QVec3& q) {
+  const Vec3 v(CGAL::to_double(q.x), CGAL::to_double(q.y), CGAL::to_double(q.z));
+  return {&q, v, 0x1p-52 * v.cwiseAbs().maxCoeff() + 1e-300};
+}
+
+// The sign of det[b − a, c − a, d − a], exactly. Filter: the double determinant of the double
+// points decides when it exceeds twice a bound on its error. With u, v, w the double differences,
+// each within E_u = e_a + e_b + 2⁻⁵³|u|∞ (per coordinate) of the exact one, multilinearity and
+// Hadamard give |Δdet| ≤ √3(E_u|v*||w*| + |u|E_v|w*| + |u||v|E_w), |v*| ≤ |v| + √3E_v; the
+// evaluation of u·(v×w) adds ≤ 8·2⁻⁵³·|u|ᵀ(|v|×|w|)₊. Otherwise the rational determinant.
+int Orientation(const FilteredPoint& a, const FilteredPoint& b, const FilteredPoint& c, const FilteredPoint& d) {
+  const Vec3 u = b.value - a.value, v = c.value - a.value, w = d.value - a.value;
+  const double det = u.dot(v.cross(w));
+  const double eu = a.error + b.error + 0x1p-53 * u.cwiseAbs().maxCoeff();
+  const double ev = a.error + c.error + 0x1p-53 * v.cwiseAbs().maxCoeff();
+  const double ew = a.error + d.error + 0x1p-53 * w.cwiseAbs().maxCoeff();
+  const double r3 = std::sqrt(3.0);
+  const double nu = u.norm(), nv = v.norm(), nw = w.norm();
+  const double nv_star = nv + r3 * ev, nw_star = nw + r3 * ew;
+  const Vec3 au = u.cwiseAbs(), av = v.cwiseAbs(), aw = w.cwiseAbs();
+  const Vec3 cross_abs(av.y() * aw.z() + av.z() * aw.y(), av.z() * aw.x() + av.x() * aw.z(),
+                       av.x() * aw.y() + av.y() * aw.x());
+  const double bound = r3 * (eu * nv_star * nw_star + nu * ev * nw_star + nu * nv * ew) + 8.0 * 0x1p-53 * au.dot(cross_abs);
+  if (det > 2.0 * bound) return 1;
+  if (det < -2.0 * bound) return -1;
+  const Q exact = geometry::Dot(*b.exact - *a.exact, geometry::Cross(*c.exact - *a.exact, *d.exact - *a.exact));
+  return exact.sign() == CGAL::POSITIVE ? 1 : (exact.sign() == CGAL::NEGATIVE ? -1 : 0);
 }
 
 // x in the closed tetrahedron t, exactly: x replacing any one vertex keeps the orientation (or
 // makes it 0, x on that face). False for a flat t.
-bool InTetrahedron(const QVec3& x, const std::array<const QVec3*, 4>& t) {
-  const int sign = Orientation(*t[0], *t[1], *t[2], *t[3]);
+bool InTetrahedron(const FilteredPoint& x, const std::array<FilteredPoint, 4>& t) {
+  const int sign = Orientation(t[0], t[1], t[2], t[3]);
   if (sign == 0) return false;
-  for (int i = 0; i < 4; ++i) {
-    std::array<const QVec3*, 4> u = t;
-    u[static_cast<std::size_t>(i)] = &x;
-    const int s = Orientation(*u[0], *u[1], *u[2], *u[3]);
+  for (std::size_t i = 0; i < 4; ++i) {
+    std::array<FilteredPoint, 4> u = t;
+    u[i] = x;
+    const int s = Orientation(u[0], u[1], u[2], u[3]);
     if (s != 0 && s != sign) return false;
   }
   return true;
@@ -180,8 +211,8 @@ double Volume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { ret
 // Proves candidate x_k ∈ S by convexity (EXP-005): x_k in a tetrahedron of four exact support
 // points (each exactly in S) — p_k and a triangle of a face of the double hull of the rounded
 // points that p_k is not on (the fan from p_k over those faces covers the hull). The double
-// barycentric coordinates rank the tetrahedra; the best few are tested exactly. 5 exact 3 × 3
-// determinants instead of an exact membership LP.
+// barycentric coordinates rank the tetrahedra; the best few are tested exactly. 5 filtered exact
+// 3 × 3 determinants instead of an exact membership LP.
 std::vector<bool> ProvedByTetrahedra(const std::vector<QVec3>& points, const std::vector<Vec3>& rounded,
                                      const std::vector<Vec3>& candidates) {
   std::vector<bool> proved(points.size(), false);
@@ -197,6 +228,8 @@ std::vector<bool> ProvedByTetrahedra(const std::vector<QVec3>& points, const std
     for (std::size_t i = 1; i + 1 < f.vertices.size(); ++i)
       triangles.push_back({static_cast<int>(hull.source(f.vertices[0])), static_cast<int>(hull.source(f.vertices[i])),
                            static_cast<int>(hull.source(f.vertices[i + 1]))});
+  std::vector<FilteredPoint> filtered;
+  for (const QVec3& q : points) filtered.push_back(Filtered(q));
   constexpr int kTries = 3;
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Vec3& p = rounded[k];
@@ -216,11 +249,12 @@ std::vector<bool> ProvedByTetrahedra(const std::vector<QVec3>& points, const std
       std::sort(best.begin(), best.end(), [](const auto& l, const auto& r) { return l.first > r.first; });
     }
     const QVec3 exact_x = ToExact(x);
+    const FilteredPoint fx{&exact_x, x, 0.0};
     for (const auto& [score, t] : best) {
       if (t < 0 || score < -1e-6) break;
       const Triangle& tri = triangles[static_cast<std::size_t>(t)];
-      if (InTetrahedron(exact_x, {&points[k], &points[static_cast<std::size_t>(tri.a)],
-                                  &points[static_cast<std::size_t>(tri.b)], &points[static_cast<std::size_t>(tri.c)]})) {
+      if (InTetrahedron(fx, {filtered[k], filtered[static_cast<std::size_t>(tri.a)],
+                             filtered[static_cast<std::size_t>(tri.b)], filtered[static_cast<std::size_t>(tri.c)]})) {
         proved[k] = true;
         break;
       }
