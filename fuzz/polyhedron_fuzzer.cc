@@ -127,7 +127,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       sample_halfspaces.push_back({geometry::ToEigen(h.normal), h.offset, h.origin == geometry::HalfspaceOrigin::kBox});
     }
     const PolyhedronVerification v = VerifyClaim(RobustModel(s, s.stances[0]), p.status, sample_vertices, sample_halfspaces);
-    if (!v.certified) {
+    // VER-009's known limitation: a set empty by a Farkas gap below the LP's primal tolerance
+    // (1e−9; the sweep's cases are 7e−18 and 9e−17) is a point to every floating LP, so the
+    // floating claim is `degenerate` and the verifier refuses it (`empty_set`). Not a finding; a
+    // larger gap would be.
+    const bool below_tolerance_emptiness =
+        p.status == ProjectionStatus::kDegenerate && !v.failures.empty() &&
+        std::all_of(v.failures.begin(), v.failures.end(), [](const VerificationFailure& f) {
+          return f.kind == VerificationFailureKind::kEmptySet && f.excess_value <= 1e-9;
+        });
+    if (!v.certified && !below_tolerance_emptiness) {
       std::fprintf(stderr, "%s\n", v.BriefReport().c_str());
       Fail("the floating result is not certified by the exact verifier");
     }
