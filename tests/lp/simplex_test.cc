@@ -659,3 +659,94 @@ TEST(SimplexRegression, LP_015_TinyDataCertificateHasPositiveGap) {
 
 }  // namespace
 }  // namespace polystance
+
+namespace polystance {
+namespace {
+
+using LongLp = LpProblem<long double>;
+using LongSolver = Simplex<long double>;
+
+LongLp Widen(const LpProblem<double>& p) {
+  LongLp l;
+  l.A = p.A.cast<long double>();
+  l.b = p.b.cast<long double>();
+  l.c = p.c.cast<long double>();
+  l.lower = p.lower.cast<long double>();
+  l.upper = p.upper.cast<long double>();
+  return l;
+}
+
+// The settings of the precision boost (EXP-006): τ = 0, so only the rounding floor of LP-010
+// (ε = 2⁻⁶³) decides optimality.
+LongSolver::Summary SolveLongDouble(const LpProblem<double>& p) {
+  LongSolver::Options options;
+  options.optimality_tolerance = 0.0L;
+  options.phase1_tolerance = 1e-12L;
+  LongSolver solver(options);
+  solver.Load(Widen(p));
+  LongSolver::Summary s;
+  solver.Solve(&s);
+  return s;
+}
+
+void ExpectSameOptimum(const LpProblem<double>& p, const LongSolver::Summary& l, double objective) {
+  ASSERT_EQ(l.status, LpStatus::kOptimal) << l.FullReport();
+  EXPECT_NEAR(static_cast<double>(l.objective), objective, 1e-12 * (1.0 + std::abs(objective)));
+  const Eigen::VectorXd x = l.x.cast<double>(), y = l.y.cast<double>();
+  const LpOptimalityCheck check = CheckOptimality(p, x, y);
+  EXPECT_TRUE(check.ok(1e-12)) << "residual " << check.primal_residual << " bounds " << check.bound_violation
+                               << " dual " << check.dual_infeasibility << " gap " << check.duality_gap;
+}
+
+TEST(Simplex, LP_016_LongDoubleRoundingUnitComesFromTheType) {
+  static_assert(LpScalarTraits<double>::Epsilon() == 0x1p-52);
+  static_assert(LpScalarTraits<long double>::Epsilon() ==
+                static_cast<double>(std::numeric_limits<long double>::epsilon()));
+  EXPECT_LE(LpScalarTraits<long double>::Epsilon(), LpScalarTraits<double>::Epsilon());
+  EXPECT_EQ(LpScalarTraits<long double>::RowScale(8.0L), 0.125L);
+  EXPECT_EQ(LpScalarTraits<long double>::RowScale(0.0L), 1.0L);
+  EXPECT_TRUE(LongSolver::Options().Validate(nullptr));
+}
+
+TEST(Simplex, LP_016_LongDoubleSolvesLikeDouble) {
+  {  // LP_002_LP_007_SmallKnownLp: optimum x = (3, 1), value −11.
+    Eigen::MatrixXd a(2, 4);
+    a << 1, 1, 1, 0, 1, 3, 0, 1;
+    const Lp p = MakeLp(a, Eigen::Vector2d(4, 6), Eigen::Vector4d(-3, -2, 0, 0), Eigen::Vector4d::Zero(),
+                        Eigen::Vector4d(3, kInf, kInf, kInf));
+    const auto l = SolveLongDouble(p);
+    ExpectSameOptimum(p, l, -11.0);
+    EXPECT_NEAR(static_cast<double>(l.x[0]), 3.0, 1e-15);
+    EXPECT_NEAR(static_cast<double>(l.x[1]), 1.0, 1e-15);
+  }
+  {  // Beale's cycling example: anti-cycling works in long double too.
+    const Lp p = Beale();
+    ExpectSameOptimum(p, SolveLongDouble(p), -1.25);
+  }
+  // Random bounded LPs (as LP-014): the same verdict and optimum as double, infeasible with a
+  // certificate that checks.
+  std::mt19937 rng(2027);
+  int optimal = 0, infeasible = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int m = 1 + trial % 5;
+    const int n = m + 1 + (trial / 5) % 6;
+    const Lp p = testing::RandomBoundedLp(rng, m, n, trial % 7 != 0);
+    const auto d = SolveCold(p);
+    const auto l = SolveLongDouble(p);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    ASSERT_EQ(l.status, d.status) << l.FullReport();
+    if (d.status == LpStatus::kOptimal) {
+      ExpectSameOptimum(p, l, d.objective);
+      ++optimal;
+    } else {
+      const Eigen::VectorXd farkas = l.farkas.cast<double>();
+      EXPECT_TRUE(CheckFarkasCertificate(p, farkas).valid(1e-9));
+      ++infeasible;
+    }
+  }
+  EXPECT_GT(optimal, 150);
+  EXPECT_GT(infeasible, 10);
+}
+
+}  // namespace
+}  // namespace polystance

@@ -1,1 +1,1 @@
-polystance_add_module(lp SOURCES simplex.cc DEPS Eigen3::Eigen)
+polystance_add_module(lp SOURCES simplex.cc simplex_long_double.cc DEPS Eigen3::Eigen)

@@ -212,5 +212,6 @@ class Simplex {
 };
 
 extern template class Simplex<double>;
+extern template class Simplex<long double>;  // lib/src/lp/simplex_long_double.cc (LP-016)
 
 }  // namespace polystance

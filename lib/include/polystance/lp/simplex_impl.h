@@ -1,6 +1,7 @@
 #pragma once
 /// \file Template definitions of Simplex<Scalar>. Included by the translation unit that
-/// instantiates a number type (lib/src/lp/simplex.cc for double).
+/// instantiates a number type (lib/src/lp/simplex.cc for double, simplex_long_double.cc for long
+/// double).
 
 #include <algorithm>
 #include <chrono>
@@ -80,15 +81,17 @@ void Simplex<Scalar>::Load(const LpProblem<Scalar>& problem) {
   // the nonzeros, about three times as much each. A third of the entries nonzero is the break-even.
   dense_pricing_ = !Traits::kExact && 3 * static_cast<Index>(value_.size()) >= m_ * n_;
   // Rounding floor of a computed d_j (LP-010): fl(c_j − Σ_i a_ij y_i) over k_j nonzeros is within
-  // (k_j + 1)·2⁻⁵²·(|c_j| + Σ_i |a_ij||y_i|) ≤ (k_j + 1)·2⁻⁵²·(|c_j| + ‖y‖∞·‖A_j‖₁) of the exact value
-  // for the computed y; a smaller |d_j| is noise and must not enter (pricing it cycles, RPH-005).
+  // (k_j + 1)·ε·(|c_j| + Σ_i |a_ij||y_i|) ≤ (k_j + 1)·ε·(|c_j| + ‖y‖∞·‖A_j‖₁) of the exact value
+  // for the computed y (ε = Traits::Epsilon(), 2⁻⁵² for double); a smaller |d_j| is noise and must
+  // not enter (pricing it cycles, RPH-005).
   if constexpr (!Traits::kExact) {
-    rounding_cost_.assign(total_, 2.0 * 0x1p-52);  // artificial: d_j = c_j − y_i, one operation
-    rounding_y_.assign(total_, 2.0 * 0x1p-52);
+    constexpr double eps = Traits::Epsilon();
+    rounding_cost_.assign(total_, 2.0 * eps);  // artificial: d_j = c_j − y_i, one operation
+    rounding_y_.assign(total_, 2.0 * eps);
     for (Index j = 0; j < n_; ++j) {
       double column = 0.0;
-      for (Index p = col_start_[j]; p < col_start_[j + 1]; ++p) column += std::abs(value_[p]);
-      rounding_cost_[j] = static_cast<double>(col_start_[j + 1] - col_start_[j] + 1) * 0x1p-52;
+      for (Index p = col_start_[j]; p < col_start_[j + 1]; ++p) column += Traits::ToDouble(Traits::Abs(value_[p]));
+      rounding_cost_[j] = static_cast<double>(col_start_[j + 1] - col_start_[j] + 1) * eps;
       rounding_y_[j] = rounding_cost_[j] * column;
     }
   }
@@ -867,7 +870,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
     // loop (the loop is instantiated for both cases, so neither pays for the other's test).
     [[maybe_unused]] double y_max = 0.0;  // ‖y‖∞ for the rounding floor of d_j
     if constexpr (!Traits::kExact)
-      for (Index i = 0; i < m_; ++i) y_max = std::max(y_max, std::abs(y_[i]));
+      for (Index i = 0; i < m_; ++i) y_max = std::max(y_max, Traits::ToDouble(Traits::Abs(y_[i])));
     priced_phase2 = dense_pricing_ && !phase1;
     if (dense_pricing_) PriceAll(phase1);
     auto choose = [&](auto dense) {
@@ -893,7 +896,7 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
                               (st == VariableStatus::kFree && Traits::Abs(dj) > tau);
         if (!eligible) continue;
         if constexpr (!Traits::kExact) {
-          const double floor = rounding_y_[j] * y_max + (phase1 ? 0.0 : rounding_cost_[j] * std::abs(cost_[j]));
+          const double floor = rounding_y_[j] * y_max + (phase1 ? 0.0 : rounding_cost_[j] * Traits::ToDouble(Traits::Abs(cost_[j])));
           if (!(std::abs(dj) > floor)) continue;
         }
         if (bland) {
