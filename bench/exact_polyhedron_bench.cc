@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,11 @@
 namespace polystance {
 namespace {
 
+// POLYSTANCE_EXACT_BOOST=0: without the precision boost (EXP-006), for an A/B comparison.
+void SetBoostFromEnvironment(ExactPolyhedronOptions* eo) {
+  if (const char* boost = std::getenv("POLYSTANCE_EXACT_BOOST")) eo->precision_boost = std::string(boost) != "0";
+}
+
 // One stance both ways; the counters say the cost of each and how the exact answers came about.
 void Compare(benchmark::State& state, const Scenario& s, std::size_t stance, double precision, ExactLoop loop) {
   RobustPolyhedronOptions fo;
@@ -29,6 +35,7 @@ void Compare(benchmark::State& state, const Scenario& s, std::size_t stance, dou
   ExactPolyhedronOptions eo;
   eo.projection.precision = precision;
   eo.loop = loop;
+  SetBoostFromEnvironment(&eo);
   double float_ms = 0, exact_ms = 0;
   ExactPolyhedron e;
   for (auto _ : state) {
@@ -51,6 +58,8 @@ void Compare(benchmark::State& state, const Scenario& s, std::size_t stance, dou
   state.counters["exact_iterations"] = e.exact_iterations;
   state.counters["exact_lp_ms"] = e.exact_lp_ms;
   state.counters["exact_geometry_ms"] = e.exact_geometry_ms;
+  state.counters["boost_iterations"] = e.boost_iterations;
+  state.counters["boost_lp_ms"] = e.boost_lp_ms;
   state.SetLabel(s.stances[stance].name + " " + ToString(loop) + " " + ToString(e.status));
 }
 
@@ -97,6 +106,9 @@ void AgreementReport() {
   // skipped, so the sets are the same), to split a sweep over processes.
   const char* first_env = std::getenv("POLYSTANCE_EXACT_FIRST");
   const int first = first_env ? std::max(0, std::atoi(first_env)) : 0;
+  // POLYSTANCE_EXACT_DIGEST: one line per set with the exact inner and outer volumes hashed, to
+  // compare two runs (e.g. POLYSTANCE_EXACT_BOOST=0 and 1) set by set.
+  const bool digest = std::getenv("POLYSTANCE_EXACT_DIGEST") != nullptr;
   for (int n = 0; n < count; ++n) {
     const Scenario s = testing::RandomStanceScenario(rng);
     if (n < first) continue;
@@ -104,8 +116,14 @@ void AgreementReport() {
     fo.projection.precision = precision;
     ExactPolyhedronOptions eo;
     eo.projection.precision = precision;
+    SetBoostFromEnvironment(&eo);
     const RobustPolyhedron f = ComputeRobustPolyhedron(s, 0, fo);
     const ExactPolyhedron e = ComputeExactPolyhedron(s, 0, eo);
+    if (digest)  // the exact result in short: equal lines ⇔ (almost surely) the same rationals
+      std::printf("set %d %s %d LPs, inner %zu %016zx %.17g, outer %zu %016zx %.17g\n", n, ToString(e.status),
+                  e.support_queries, e.inner.vertices.size(), std::hash<std::string>{}(e.inner.volume),
+                  e.inner.volume_value, e.outer.halfspaces.size(), std::hash<std::string>{}(e.outer.volume),
+                  e.outer.volume_value);
     queries += e.support_queries;
     certified += e.certified_queries;
     float_total += f.time_ms;

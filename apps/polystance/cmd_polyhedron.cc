@@ -110,7 +110,9 @@ nlohmann::json ExactJson(const ExactPolyhedron& r, const PolyhedronOptions& o) {
                      {"certified_queries", r.certified_queries},
                      {"fallback_queries", r.fallback_queries},
                      {"exact_iterations", r.exact_iterations},
+                     {"boost_iterations", r.boost_iterations},
                      {"float_lp_ms", r.float_lp_ms},
+                     {"boost_lp_ms", r.boost_lp_ms},
                      {"exact_lp_ms", r.exact_lp_ms},
                      {"exact_geometry_ms", r.exact_geometry_ms}}}};
 }

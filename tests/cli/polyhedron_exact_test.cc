@@ -30,6 +30,8 @@ TEST(PolyhedronExactCli, CLI_005_EXP_001_ExactArithmeticJson) {
     EXPECT_EQ(out["inner"]["vertices"].size(), 8u);
     EXPECT_EQ(out["exact"]["certified_queries"].get<int>() + out["exact"]["fallback_queries"].get<int>(),
               out["lp_solves"].get<int>());
+    EXPECT_GE(out["exact"]["boost_iterations"].get<long>(), 0);  // EXP-006
+    EXPECT_GE(out["exact"]["boost_lp_ms"].get<double>(), 0.0);
   }
   // Exact arithmetic needs the projection method; unknown loops and arithmetics are usage errors.
   EXPECT_EQ(Polystance("polyhedron sample:flat_square --arithmetic exact --method prisms").status, 2);

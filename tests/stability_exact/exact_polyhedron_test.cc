@@ -146,6 +146,38 @@ TEST(ExactPolyhedron, EXP_005_ShortCoordinatesKeepTheExactBoundsAtLowerCost) {
   }
 }
 
+// The precision boost (EXP-006) only changes the basis the exact simplex starts from: the exact
+// answers, hence the whole result, are the same rationals; on wall_push it saves exact pivots.
+TEST(ExactPolyhedron, EXP_006_PrecisionBoostGivesTheSameExactResultWithFewerExactPivots) {
+  for (const char* name : {"ridge", "wall_push"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = Sample(name);
+    ExactPolyhedronOptions off = Options(1e-2, ExactLoop::kFloatingCertified);
+    off.precision_boost = false;
+    const ExactPolyhedron a = ComputeExactPolyhedron(s, 0, off);
+    const ExactPolyhedron b = ComputeExactPolyhedron(s, 0, Options(1e-2, ExactLoop::kFloatingCertified));
+    ASSERT_EQ(a.status, ProjectionStatus::kOk) << a.message;
+    ASSERT_EQ(b.status, ProjectionStatus::kOk) << b.message;
+    EXPECT_EQ(a.boost_iterations, 0);
+    EXPECT_EQ(a.boost_lp_ms, 0.0);
+    EXPECT_GT(b.boost_lp_ms, 0.0);
+    EXPECT_EQ(b.support_queries, a.support_queries);
+    EXPECT_EQ(b.certified_queries + b.fallback_queries, b.support_queries);
+    EXPECT_EQ(b.inner.vertices, a.inner.vertices);
+    EXPECT_EQ(b.inner.volume, a.inner.volume);
+    EXPECT_EQ(b.outer.halfspaces, a.outer.halfspaces);
+    EXPECT_EQ(b.outer.volume, a.outer.volume);
+    EXPECT_EQ(b.gap_volume, a.gap_volume);
+    EXPECT_LE(b.exact_iterations, a.exact_iterations);
+    EXPECT_GE(b.certified_queries, a.certified_queries);
+    if (std::string(name) == "wall_push") {
+      // Measured behaviour (counts, not time): the double bases need exact pivots here.
+      EXPECT_GT(a.fallback_queries, 0);
+      EXPECT_LT(b.exact_iterations, a.exact_iterations);
+    }
+  }
+}
+
 TEST(ExactPolyhedron, EXP_004_OutcomesAndInputs) {
   {  // a box that excludes every robust point: empty, from an exact infeasibility.
     const Scenario s = FlatSquare(0.1, 10.0, 0.5, Vec3(0.5, 0.5, 0.2), Vec3(1, 1, 1.2));

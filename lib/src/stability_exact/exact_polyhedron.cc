@@ -24,6 +24,7 @@ namespace {
 using Q = CGAL::Gmpq;
 using QVec3 = geometry::Vec3T<Q>;
 using QSimplex = Simplex<Q>;
+using LSimplex = Simplex<long double>;
 using Clock = std::chrono::steady_clock;
 using internal::RationalString;
 using internal::ToRational;
@@ -61,6 +62,21 @@ LpProblem<Q> ExactSupportProblem(const RobustLp& lp) {
   return q;
 }
 
+// The support LP of `lp` in long double (EXP-006): the double data widened, exact in long double.
+LpProblem<long double> BoostSupportProblem(const RobustLp& lp) {
+  const LpProblem<double>& p = lp.support_problem();
+  LpProblem<long double> l;
+  l.A = p.A.cast<long double>();
+  l.b = p.b.cast<long double>();
+  l.c = LpProblem<long double>::Vector::Zero(p.cols());
+  l.lower = p.lower.cast<long double>();
+  l.upper = p.upper.cast<long double>();
+  return l;
+}
+
+// Cap on the long double simplex iterations of one query (EXP-006).
+constexpr int kBoostMaxIterations = 256;
+
 // h(d) = max dᵀc over S, exactly (EXP-002): the point is an exact vertex of S, the value dᵀpoint.
 class ExactSupportOracle {
  public:
@@ -74,6 +90,20 @@ class ExactSupportOracle {
     exact_.set_options(so);
     exact_.Load(ExactSupportProblem(floating_));
     objective_ = QSimplex::Vector::Zero(exact_.problem().cols());
+    if (options.precision_boost && options.support_path == ExactSupportPath::kCertified) {
+      // EXP-006: no optimality tolerance (the rounding floor of LP-010 alone), feasibility to
+      // rounding. With δ = 0 a solve can cycle between phase 1 and 2 on rounding-level
+      // infeasibilities (measured on wall_push: one query in 70); the cap ends it, and the
+      // double basis is kept. Solves that end take ≤ 128 iterations there.
+      LSimplex::Options lo;
+      lo.optimality_tolerance = 0.0L;
+      lo.phase1_tolerance = 1e-12L;
+      lo.primal_feasibility_tolerance = 0.0L;
+      lo.max_iterations = kBoostMaxIterations;
+      boost_.set_options(lo);
+      boost_.Load(BoostSupportProblem(floating_));
+      boost_objective_ = LSimplex::Vector::Zero(boost_.problem().cols());
+    }
   }
 
   /// The exact answer for direction d; `rounded` is d in double (the floating LP's objective).
@@ -81,16 +111,31 @@ class ExactSupportOracle {
     // max dᵀc = dᵀo + L·max dᵀc' (L > 0): minimize −dᵀc'.
     for (int axis = 0; axis < 3; ++axis) objective_[axis] = -d[axis];
     exact_.SetObjective(objective_);
-    bool from_floating = false;
+    bool from_optimal_basis = false;  // the exact simplex starts from a floating optimal basis
     if (options_.support_path == ExactSupportPath::kCertified) {
       const auto t0 = Clock::now();
       const SupportResult floating = floating_.Support(rounded);
       stats_->float_lp_ms += MillisecondsSince(t0);
       stats_->float_iterations += floating.iterations;
-      const LpBasis& basis = floating_.last_support_summary().basis;
-      if ((floating.status == LpStatus::kOptimal || floating.status == LpStatus::kInfeasible) && !basis.empty()) {
-        exact_.SetBasis(basis);
-        from_floating = floating.status == LpStatus::kOptimal;
+      const LpBasis* basis = &floating_.last_support_summary().basis;
+      if ((floating.status == LpStatus::kOptimal || floating.status == LpStatus::kInfeasible) && !basis->empty()) {
+        from_optimal_basis = floating.status == LpStatus::kOptimal;
+        if (options_.precision_boost) {
+          // EXP-006: long double from the double basis; its basis when it ends with a verdict.
+          for (int axis = 0; axis < 3; ++axis) boost_objective_[axis] = -static_cast<long double>(rounded[axis]);
+          const auto t2 = Clock::now();
+          boost_.SetObjective(boost_objective_);
+          boost_.SetBasis(*basis);
+          boost_.Solve(&boost_summary_);
+          stats_->boost_lp_ms += MillisecondsSince(t2);
+          stats_->boost_iterations += boost_summary_.iterations;
+          if ((boost_summary_.status == LpStatus::kOptimal || boost_summary_.status == LpStatus::kInfeasible) &&
+              !boost_summary_.basis.empty()) {
+            basis = &boost_summary_.basis;
+            from_optimal_basis = boost_summary_.status == LpStatus::kOptimal;
+          }
+        }
+        exact_.SetBasis(*basis);
       }
     }
     const auto t1 = Clock::now();
@@ -98,7 +143,7 @@ class ExactSupportOracle {
     stats_->exact_lp_ms += MillisecondsSince(t1);
     stats_->exact_iterations += summary_.iterations;
     if (options_.support_path == ExactSupportPath::kCertified) {
-      const bool certified = from_floating && summary_.status == LpStatus::kOptimal && summary_.iterations == 0 &&
+      const bool certified = from_optimal_basis && summary_.status == LpStatus::kOptimal && summary_.iterations == 0 &&
                              summary_.basis_repairs == 0;
       ++(certified ? stats_->certified_queries : stats_->fallback_queries);
     }
@@ -129,6 +174,9 @@ class ExactSupportOracle {
   QSimplex exact_;
   QSimplex::Vector objective_;
   QSimplex::Summary summary_;
+  LSimplex boost_;  // precision_boost: the support LP in long double (EXP-006)
+  LSimplex::Vector boost_objective_;
+  LSimplex::Summary boost_summary_;
   QVec3 origin_;
   Q length_;
 };
@@ -343,7 +391,7 @@ std::string ExactPolyhedron::BriefReport() const {
   out << "stance " << stance << " (exact): " << ToString(status) << ", " << inner.vertices.size()
       << " inner vertices, vol(I) " << inner.volume_value << " m^3, gap " << gap_volume_value << " m^3, "
       << support_queries << " LPs (" << certified_queries << " certified, " << fallback_queries << " fallbacks, "
-      << exact_iterations << " exact iterations), " << time_ms << " ms";
+      << exact_iterations << " exact iterations, " << boost_iterations << " boost iterations), " << time_ms << " ms";
   return out.str();
 }
 

@@ -57,6 +57,11 @@ struct ExactPolyhedronOptions {
   /// exact-geometry cost. Only with a positive precision or relative precision: at precision 0
   /// (I = O = S exactly for a polytope), or when false, the exact support points and values.
   bool short_coordinates = true;
+  /// kCertified (EXP-006): between the double and the exact simplex, a long double simplex
+  /// (optimality tolerance 0) re-solves the query warm from the double basis, and its final basis
+  /// is given to the exact simplex (the double basis when the long double solve fails). Fewer exact
+  /// pivots; the exact simplex still proves optimality, so the answers are the same exact optima.
+  bool precision_boost = true;
   /// Cap on exact simplex iterations per query (a query over the cap fails: status numerical_failure).
   int max_exact_iterations = 100000;
   bool Validate(std::string* why) const;
@@ -85,7 +90,8 @@ struct ExactPolyhedron {
   int iterations = 0;
   int support_queries = 0;
   int final_facets = 0;
-  /// kCertified: queries whose floating basis was exactly optimal / that needed the exact simplex.
+  /// kCertified: queries whose given basis (double, or long double with precision_boost) was
+  /// exactly optimal, i.e. 0 exact iterations / that needed exact pivots.
   int certified_queries = 0;
   int fallback_queries = 0;
   /// kFloatingCertified: inner vertices that are certified double roundings of the exact support
@@ -96,6 +102,8 @@ struct ExactPolyhedron {
   long exact_iterations = 0;   ///< exact simplex iterations over all queries
   long float_iterations = 0;   ///< floating simplex iterations (kCertified)
   double float_lp_ms = 0.0;    ///< time in the floating LPs (kCertified)
+  long boost_iterations = 0;   ///< long double simplex iterations (precision_boost, EXP-006)
+  double boost_lp_ms = 0.0;    ///< time in the long double LPs (precision_boost)
   double exact_lp_ms = 0.0;    ///< time in the exact LPs (recomputation and pivots)
   double exact_geometry_ms = 0.0;  ///< kFloatingCertified: the final exact hull and cuts
   double time_ms = 0.0;        ///< the whole computation
