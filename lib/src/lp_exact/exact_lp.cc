@@ -36,6 +36,9 @@ using QTraits = LpScalarTraits<Q>;
 using QSimplex = Simplex<Q>;
 using Clock = std::chrono::steady_clock;
 
+// Cap on the long double iterations of one ExactLp::Solve (LPX-014; as EXP-006).
+constexpr int kBoostMaxIterations = 256;
+
 bool Fail(std::string* why, const std::string& reason) {
   *why = reason;
   return false;
@@ -288,6 +291,9 @@ struct ExactLp::Impl {
   std::string invalid_why;  // non-empty: the exact options failed Validate
   Simplex<double> floating;
   Simplex<double>::Summary floating_summary;
+  // options.precision_boost (LPX-014): the long double twin between the double and the exact one.
+  Simplex<long double> boost;
+  Simplex<long double>::Summary boost_summary;
   QSimplex exact;
   QSimplex::Summary exact_summary;
 };
@@ -303,6 +309,21 @@ ExactLp::ExactLp(const LpProblem<double>& problem, const ExactLpOptions& options
   if (!options.Validate(&why)) impl_->invalid_why = why;
   impl_->floating.set_options(floating_options);
   impl_->floating.Load(problem);
+  if (options.precision_boost) {
+    Simplex<long double>::Options bo;  // as the exact polyhedron's boost (EXP-006)
+    bo.optimality_tolerance = 0.0L;
+    bo.phase1_tolerance = 1e-12L;
+    bo.primal_feasibility_tolerance = 0.0L;
+    bo.max_iterations = kBoostMaxIterations;
+    impl_->boost.set_options(bo);
+    LpProblem<long double> l;
+    l.A = problem.A.cast<long double>();
+    l.b = problem.b.cast<long double>();
+    l.c = problem.c.cast<long double>();
+    l.lower = problem.lower.cast<long double>();
+    l.upper = problem.upper.cast<long double>();
+    impl_->boost.Load(l);
+  }
   QSimplex::Options so;
   so.max_iterations = std::max(options.max_iterations, 0);
   impl_->exact.set_options(so);
@@ -334,6 +355,13 @@ void ExactLp::SetScaledBounds(Eigen::Index j, double lower, double upper, double
   auto rounded = [&](double x) { return std::isinf(x) ? x : (x - origin) / scale; };
   impl_->exact.SetVariableBounds(j, exact(lower), exact(upper));
   impl_->floating.SetVariableBounds(j, rounded(lower), rounded(upper));
+  if (impl_->options.precision_boost) {
+    auto widened = [&](double x) {
+      return std::isinf(x) ? static_cast<long double>(x)
+                           : (static_cast<long double>(x) - static_cast<long double>(origin)) / static_cast<long double>(scale);
+    };
+    impl_->boost.SetVariableBounds(j, widened(lower), widened(upper));
+  }
 }
 
 void ExactLp::SetObjective(const Eigen::VectorXd& c) {
@@ -344,6 +372,7 @@ void ExactLp::SetObjective(const Eigen::VectorXd& c) {
     q[j] = Q(c[j]);
   }
   impl_->floating.SetObjective(c);
+  if (impl_->options.precision_boost) impl_->boost.SetObjective(c.cast<long double>());
   impl_->exact.SetObjective(q);
 }
 
@@ -380,15 +409,27 @@ ExactLpResult ExactLp::Solve() {
       return CertifiedInfeasible(y, gap, start);
     }
   }
+  // The status of the basis the exact simplex starts from (the long double's with the boost).
+  LpStatus given = fstatus;
   if (fs.basis.empty()) {
     d.exact.ResetBasis();
   } else {
-    d.exact.SetBasis(fs.basis);
+    const LpBasis* basis = &fs.basis;
+    if (d.options.precision_boost && (fstatus == LpStatus::kOptimal || fstatus == LpStatus::kInfeasible)) {
+      d.boost.SetBasis(fs.basis);
+      const LpStatus bstatus = d.boost.Solve(&d.boost_summary);
+      r.boost_iterations = d.boost_summary.iterations;
+      if ((bstatus == LpStatus::kOptimal || bstatus == LpStatus::kInfeasible) && !d.boost_summary.basis.empty()) {
+        basis = &d.boost_summary.basis;
+        given = bstatus;
+      }
+    }
+    d.exact.SetBasis(*basis);
   }
   QSimplex::Summary& es = d.exact_summary;
   d.exact.Solve(&es);
   Fill(es, qp, d.options.verify, &r);
-  r.certified = fstatus == LpStatus::kOptimal && r.status == LpStatus::kOptimal && es.iterations == 0 &&
+  r.certified = given == LpStatus::kOptimal && r.status == LpStatus::kOptimal && es.iterations == 0 &&
                 es.basis_repairs == 0;
   r.fallback_used = !r.certified;
   if (r.certified) {

@@ -21,6 +21,10 @@ struct ExactLpOptions {
   int max_iterations = 100000;
   /// Recheck every verdict in rationals from the data alone (ExactLpResult::verified, LPX-004).
   bool verify = true;
+  /// ExactLp::Solve (LPX-014): between the double twin and the exact simplex a long double twin
+  /// re-solves from the double basis (optimality tolerance 0) and the exact simplex starts from
+  /// its basis (the double one when it fails). The same exact verdicts, fewer exact pivots.
+  bool precision_boost = true;
   /// False, with the reason in *why, when max_iterations < 0.
   bool Validate(std::string* why) const;
 };
@@ -51,6 +55,7 @@ struct ExactLpResult {
   bool fallback_used = false;
   LpBasis basis;        ///< final exact basis (empty for a certified floating Farkas y)
   int iterations = 0;   ///< exact simplex iterations (0 when certified)
+  int boost_iterations = 0;  ///< ExactLp::Solve with precision_boost: long double iterations (LPX-014)
   int pivots = 0;
   double time_ms = 0.0;
 
