@@ -193,6 +193,13 @@ TEST(Verifier, VER_008_NonemptyClaimWithoutVerticesIsProvedByAnExactPoint) {
     const Vec3 c = v.nonempty_point_value + 1e-6 * (Vec3(0, 0, 0.5) - v.nonempty_point_value);
     EXPECT_TRUE(VerifyPolyhedron(model, {c}, {}).certified) << c.transpose();
   }
+  // Invalid options run nothing, the nonemptiness LP included.
+  VerifierOptions bad;
+  bad.exact.max_iterations = -1;
+  const PolyhedronVerification invalid = VerifyClaim(model, ProjectionStatus::kDegenerate, {}, {}, bad);
+  EXPECT_FALSE(invalid.certified);
+  EXPECT_EQ(invalid.exact_lps, 0);
+  EXPECT_EQ(invalid.message.rfind("invalid options: exact:", 0), 0u) << invalid.message;
   // With an inner vertex the vertex is the proof: no extra LP.
   const PolyhedronVerification with_vertex = VerifyClaim(model, ProjectionStatus::kDegenerate, {Vec3(0, 0, 0.5)}, {});
   EXPECT_TRUE(with_vertex.certified) << with_vertex.BriefReport();

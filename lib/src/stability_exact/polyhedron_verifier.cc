@@ -357,7 +357,7 @@ PolyhedronVerification VerifyClaim(const RobustModel& model, ProjectionStatus st
       // result has no inner polytope) the claim needs its own proof, or it would pass vacuously.
       const auto start = Clock::now();
       PolyhedronVerification out = VerifyPolyhedron(model, inner_vertices, outer_halfspaces, options);
-      if (!inner_vertices.empty() || out.message.rfind("invalid options", 0) == 0) return out;
+      if (!inner_vertices.empty() || !options.Validate(nullptr)) return out;  // invalid: nothing ran
       bool empty = false;
       std::string gap;
       std::array<Q, 3> point;
