@@ -666,15 +666,7 @@ namespace {
 using LongLp = LpProblem<long double>;
 using LongSolver = Simplex<long double>;
 
-LongLp Widen(const LpProblem<double>& p) {
-  LongLp l;
-  l.A = p.A.cast<long double>();
-  l.b = p.b.cast<long double>();
-  l.c = p.c.cast<long double>();
-  l.lower = p.lower.cast<long double>();
-  l.upper = p.upper.cast<long double>();
-  return l;
-}
+LongLp Widen(const LpProblem<double>& p) { return CastLpProblem<long double>(p); }
 
 // The settings of the precision boost (EXP-006): τ = 0, so only the rounding floor of LP-010
 // (ε = 2⁻⁶³) decides optimality.

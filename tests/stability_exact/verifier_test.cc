@@ -328,6 +328,12 @@ namespace {
 // same verdicts and exact LPs; on the ridge sample the long double bases certify more of them
 // (measured: 8 → 13 of 13).
 TEST(Verifier, LPX_014_PrecisionBoostGivesTheSameVerdictsFromBetterBases) {
+  const Simplex<long double>::Options boost = PrecisionBoostOptions();
+  EXPECT_EQ(boost.optimality_tolerance, 0.0L);
+  EXPECT_EQ(boost.phase1_tolerance, 1e-12L);
+  EXPECT_EQ(boost.primal_feasibility_tolerance, 0.0L);
+  EXPECT_EQ(boost.max_iterations, 256);
+  EXPECT_TRUE(boost.Validate(nullptr));
   const Scenario s = testing::Sample("ridge");
   RobustPolyhedronOptions fo;
   const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, fo);

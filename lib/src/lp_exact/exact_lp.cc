@@ -36,9 +36,6 @@ using QTraits = LpScalarTraits<Q>;
 using QSimplex = Simplex<Q>;
 using Clock = std::chrono::steady_clock;
 
-// Cap on the long double iterations of one ExactLp::Solve (LPX-014; as EXP-006).
-constexpr int kBoostMaxIterations = 256;
-
 bool Fail(std::string* why, const std::string& reason) {
   *why = reason;
   return false;
@@ -238,6 +235,15 @@ RationalVector ExactFarkasVector(const LpProblem<double>& problem, const Eigen::
 
 }  // namespace
 
+Simplex<long double>::Options PrecisionBoostOptions() {
+  Simplex<long double>::Options o;
+  o.optimality_tolerance = 0.0L;
+  o.phase1_tolerance = 1e-12L;
+  o.primal_feasibility_tolerance = 0.0L;
+  o.max_iterations = 256;
+  return o;
+}
+
 bool ExactLpOptions::Validate(std::string* why) const {
   if (max_iterations < 0) {
     if (why) *why = "max_iterations: must be >= 0";
@@ -310,19 +316,8 @@ ExactLp::ExactLp(const LpProblem<double>& problem, const ExactLpOptions& options
   impl_->floating.set_options(floating_options);
   impl_->floating.Load(problem);
   if (options.precision_boost) {
-    Simplex<long double>::Options bo;  // as the exact polyhedron's boost (EXP-006)
-    bo.optimality_tolerance = 0.0L;
-    bo.phase1_tolerance = 1e-12L;
-    bo.primal_feasibility_tolerance = 0.0L;
-    bo.max_iterations = kBoostMaxIterations;
-    impl_->boost.set_options(bo);
-    LpProblem<long double> l;
-    l.A = problem.A.cast<long double>();
-    l.b = problem.b.cast<long double>();
-    l.c = problem.c.cast<long double>();
-    l.lower = problem.lower.cast<long double>();
-    l.upper = problem.upper.cast<long double>();
-    impl_->boost.Load(l);
+    impl_->boost.set_options(PrecisionBoostOptions());
+    impl_->boost.Load(CastLpProblem<long double>(problem));
   }
   QSimplex::Options so;
   so.max_iterations = std::max(options.max_iterations, 0);

@@ -62,21 +62,6 @@ LpProblem<Q> ExactSupportProblem(const RobustLp& lp) {
   return q;
 }
 
-// The support LP of `lp` in long double (EXP-006): the double data widened, exact in long double.
-LpProblem<long double> BoostSupportProblem(const RobustLp& lp) {
-  const LpProblem<double>& p = lp.support_problem();
-  LpProblem<long double> l;
-  l.A = p.A.cast<long double>();
-  l.b = p.b.cast<long double>();
-  l.c = LpProblem<long double>::Vector::Zero(p.cols());
-  l.lower = p.lower.cast<long double>();
-  l.upper = p.upper.cast<long double>();
-  return l;
-}
-
-// Cap on the long double simplex iterations of one query (EXP-006).
-constexpr int kBoostMaxIterations = 256;
-
 // h(d) = max dᵀc over S, exactly (EXP-002): the point is an exact vertex of S, the value dᵀpoint.
 class ExactSupportOracle {
  public:
@@ -91,17 +76,10 @@ class ExactSupportOracle {
     exact_.Load(ExactSupportProblem(floating_));
     objective_ = QSimplex::Vector::Zero(exact_.problem().cols());
     if (options.precision_boost && options.support_path == ExactSupportPath::kCertified) {
-      // EXP-006: no optimality tolerance (the rounding floor of LP-010 alone), feasibility to
-      // rounding. With δ = 0 a solve can cycle between phase 1 and 2 on rounding-level
-      // infeasibilities (measured on wall_push: one query in 70); the cap ends it, and the
-      // double basis is kept. Solves that end take ≤ 128 iterations there.
-      LSimplex::Options lo;
-      lo.optimality_tolerance = 0.0L;
-      lo.phase1_tolerance = 1e-12L;
-      lo.primal_feasibility_tolerance = 0.0L;
-      lo.max_iterations = kBoostMaxIterations;
-      boost_.set_options(lo);
-      boost_.Load(BoostSupportProblem(floating_));
+      // EXP-006: the support LP's double data widened (exact in long double), objective set per
+      // query; when the capped solve ends without a verdict the double basis is kept.
+      boost_.set_options(PrecisionBoostOptions());
+      boost_.Load(CastLpProblem<long double>(floating_.support_problem()));
       boost_objective_ = LSimplex::Vector::Zero(boost_.problem().cols());
     }
   }

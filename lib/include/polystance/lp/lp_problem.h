@@ -32,6 +32,18 @@ struct LpProblem {
   void CheckContract() const;
 };
 
+/// The same LP in another floating type, entry by entry (double → long double is exact; LP-016).
+template <class To, class From>
+LpProblem<To> CastLpProblem(const LpProblem<From>& p) {
+  LpProblem<To> out;
+  out.A = p.A.template cast<To>();
+  out.b = p.b.template cast<To>();
+  out.c = p.c.template cast<To>();
+  out.lower = p.lower.template cast<To>();
+  out.upper = p.upper.template cast<To>();
+  return out;
+}
+
 /// Outcome of a solve (LP-002). Snake_case names via ToString.
 enum class LpStatus {
   kOptimal,

@@ -29,6 +29,12 @@ struct ExactLpOptions {
   bool Validate(std::string* why) const;
 };
 
+/// The long double simplex of the precision boost (LPX-014, EXP-006): optimality tolerance 0 (the
+/// rounding floor of LP-010 alone), phase-1 tolerance 1e−12, primal feasibility 0, at most 256
+/// iterations (with δ = 0 a solve can alternate between the phases on rounding-level
+/// infeasibilities; the cap ends it and the caller keeps the double basis).
+Simplex<long double>::Options PrecisionBoostOptions();
+
 /// Outcome of SolveExact / CertifyFloatingOptimum (LPX-002). Exact values are strings, their
 /// doubles (CGAL::to_double, within one ulp) are in the *_value members.
 struct ExactLpResult {
