@@ -131,19 +131,12 @@ TEST(ExactPolyhedron, EXP_005_ShortCoordinatesKeepTheExactBoundsAtLowerCost) {
   EXPECT_NEAR(r.outer.volume_value / e.outer.volume_value, 1.0, 1e-6);
   EXPECT_NEAR(r.inner.volume_value / e.inner.volume_value, 1.0, 1e-6);
   EXPECT_GE(r.gap_volume_value, 0.0);
+  // Every inner vertex is then a double (rounded == exact): the verifier proves each in S.
   ASSERT_EQ(r.rounded_inner_points, r.support_queries);
-  {
-    // Every inner vertex is then a double (rounded == exact): the verifier proves each in S.
-    const PolyhedronVerification v = VerifyPolyhedron(RobustModel(s, s.stances[0]),
-                                                      [&] {
-                                                        std::vector<Vec3> vertices;
-                                                        for (const auto& c : r.inner.rounded.vertices)
-                                                          vertices.emplace_back(c.x, c.y, c.z);
-                                                        return vertices;
-                                                      }(),
-                                                      {});
-    EXPECT_TRUE(v.certified) << v.message;
-  }
+  std::vector<Vec3> vertices;
+  for (const auto& c : r.inner.rounded.vertices) vertices.emplace_back(c.x, c.y, c.z);
+  const PolyhedronVerification v = VerifyPolyhedron(RobustModel(s, s.stances[0]), vertices, {});
+  EXPECT_TRUE(v.certified) << v.message;
 }
 
 // The precision boost (EXP-006) only changes the basis the exact simplex starts from: the exact

@@ -347,16 +347,12 @@ void ExactLp::SetScaledBounds(Eigen::Index j, double lower, double upper, double
   auto exact = [&](double x) {
     return std::isinf(x) ? ToRational(x) : (Q(x) - Q(origin)) / Q(scale);
   };
-  auto rounded = [&](double x) { return std::isinf(x) ? x : (x - origin) / scale; };
+  // (x − origin)/scale in the twin's own type T (double, long double).
+  auto scaled = [&]<class T>(T x) { return std::isinf(x) ? x : (x - T(origin)) / T(scale); };
   impl_->exact.SetVariableBounds(j, exact(lower), exact(upper));
-  impl_->floating.SetVariableBounds(j, rounded(lower), rounded(upper));
-  if (impl_->options.precision_boost) {
-    auto widened = [&](double x) {
-      return std::isinf(x) ? static_cast<long double>(x)
-                           : (static_cast<long double>(x) - static_cast<long double>(origin)) / static_cast<long double>(scale);
-    };
-    impl_->boost.SetVariableBounds(j, widened(lower), widened(upper));
-  }
+  impl_->floating.SetVariableBounds(j, scaled(lower), scaled(upper));
+  if (impl_->options.precision_boost)
+    impl_->boost.SetVariableBounds(j, scaled(static_cast<long double>(lower)), scaled(static_cast<long double>(upper)));
 }
 
 void ExactLp::SetObjective(const Eigen::VectorXd& c) {

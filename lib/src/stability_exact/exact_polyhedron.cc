@@ -181,6 +181,9 @@ Q RoundUp(const Q& h) {
   return Q(r);
 }
 
+// Six times the signed volume of (a, b, c, d): det[b − a, c − a, d − a], in double.
+double Volume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { return (b - a).dot((c - a).cross(d - a)); }
+
 // A point known exactly and by its double: |exact − value|∞ ≤ error (mpq_get_d truncates: within
 // one ulp, ≤ 2⁻⁵² |value| per coordinate; 0 for a double).
 struct FilteredPoint {
@@ -201,7 +204,7 @@ FilteredPoint Filtered(const QVec3& q) {
 // evaluation of u·(v×w) adds ≤ 8·2⁻⁵³·|u|ᵀ(|v|×|w|)₊. Otherwise the rational determinant.
 int Orientation(const FilteredPoint& a, const FilteredPoint& b, const FilteredPoint& c, const FilteredPoint& d) {
   const Vec3 u = b.value - a.value, v = c.value - a.value, w = d.value - a.value;
-  const double det = u.dot(v.cross(w));
+  const double det = Volume6(a.value, b.value, c.value, d.value);
   const double eu = a.error + b.error + 0x1p-53 * u.cwiseAbs().maxCoeff();
   const double ev = a.error + c.error + 0x1p-53 * v.cwiseAbs().maxCoeff();
   const double ew = a.error + d.error + 0x1p-53 * w.cwiseAbs().maxCoeff();
@@ -231,8 +234,6 @@ bool InTetrahedron(const FilteredPoint& x, const std::array<FilteredPoint, 4>& t
   }
   return true;
 }
-
-double Volume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { return (b - a).dot((c - a).cross(d - a)); }
 
 // Proves candidate x_k ∈ S by convexity (EXP-005): x_k in a tetrahedron of four exact support
 // points (each exactly in S) — p_k and a triangle of a face of the double hull of the rounded

@@ -62,6 +62,19 @@ void Count(const ExactLpResult& r, PolyhedronVerification* out) {
   out->fallbacks += r.fallback_used ? 1 : 0;
 }
 
+// One failure with its exact excess (VER-005).
+void AddFailure(PolyhedronVerification* out, VerificationFailureKind kind, int vertex, int halfspace, const Q& excess,
+                std::string detail) {
+  VerificationFailure f;
+  f.kind = kind;
+  f.vertex = vertex;
+  f.halfspace = halfspace;
+  f.excess = Text(excess);
+  f.excess_value = CGAL::to_double(excess);
+  f.detail = std::move(detail);
+  out->failures.push_back(std::move(f));
+}
+
 // The exact box bounds of c': (box − o)/L, exactly.
 void SetExactBox(const RobustModel& model, ExactLp* lp) {
   for (int k = 0; k < 3; ++k)
@@ -168,14 +181,7 @@ PolyhedronVerification VerifyPolyhedron(const RobustModel& model, const std::vec
   PolyhedronVerification out;
   if (InvalidOptions(options, &out)) return out;
   auto fail = [&](VerificationFailureKind kind, int vertex, int halfspace, const Q& excess, std::string detail) {
-    VerificationFailure f;
-    f.kind = kind;
-    f.vertex = vertex;
-    f.halfspace = halfspace;
-    f.excess = Text(excess);
-    f.excess_value = CGAL::to_double(excess);
-    f.detail = std::move(detail);
-    out.failures.push_back(std::move(f));
+    AddFailure(&out, kind, vertex, halfspace, excess, std::move(detail));
   };
   ExactLp lp(BuildRobustLp(model, RobustLpKind::kSupport), options.exact, options.lp);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(lp.cols());
@@ -309,11 +315,7 @@ bool DecideEmptiness(const RobustModel& model, const VerifierOptions& options, P
     }
     return true;
   }
-  VerificationFailure f;
-  f.kind = VerificationFailureKind::kExactSolveFailed;
-  f.excess = "0";
-  f.detail = "emptiness: " + r.message;
-  out->failures.push_back(std::move(f));
+  AddFailure(out, VerificationFailureKind::kExactSolveFailed, -1, -1, Q(0), "emptiness: " + r.message);
   return false;
 }
 
@@ -333,11 +335,8 @@ PolyhedronVerification VerifyEmptiness(const RobustModel& model, const VerifierO
   bool empty = false;
   std::array<Q, 3> point;
   if (DecideEmptiness(model, options, &out, &empty, &out.emptiness_gap, &point) && !empty) {
-    VerificationFailure f;
-    f.kind = VerificationFailureKind::kNotEmpty;
-    f.excess = "0";
-    f.detail = "claimed empty, but the exact support LP is feasible, e.g. at c ≈ " + PointText(point);
-    out.failures.push_back(std::move(f));
+    AddFailure(&out, VerificationFailureKind::kNotEmpty, -1, -1, Q(0),
+               "claimed empty, but the exact support LP is feasible, e.g. at c ≈ " + PointText(point));
   }
   Finish(start, &out);
   return out;
@@ -364,13 +363,9 @@ PolyhedronVerification VerifyClaim(const RobustModel& model, ProjectionStatus st
       if (DecideEmptiness(model, options, &out, &empty, &gap, &point)) {
         out.nonemptiness_checked = !empty;
         if (empty) {
-          VerificationFailure f;
-          f.kind = VerificationFailureKind::kEmptySet;
-          f.excess = gap;
-          f.excess_value = CGAL::to_double(Q(gap));
-          f.detail = std::string("claimed ") + ToString(status) +
-                     " (a nonempty set), but the exact support LP is infeasible: S is empty, Farkas gap " + gap;
-          out.failures.push_back(std::move(f));
+          AddFailure(&out, VerificationFailureKind::kEmptySet, -1, -1, Q(gap),
+                     std::string("claimed ") + ToString(status) +
+                         " (a nonempty set), but the exact support LP is infeasible: S is empty, Farkas gap " + gap);
         } else {
           for (int k = 0; k < 3; ++k) {
             out.nonempty_point[k] = Text(point[k]);
