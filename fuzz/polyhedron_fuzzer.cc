@@ -28,6 +28,14 @@ class Reader {
   Reader(const uint8_t* data, size_t size) : data_(data), size_(size) {}
   uint8_t Byte() { return pos_ < size_ ? data_[pos_++] : 0; }
   double Signed(double step) { return static_cast<int8_t>(Byte()) * step; }
+  // x, then y, then z: each read is its own statement, because the order in which a function's
+  // arguments are evaluated is unspecified (GCC and clang differ), and so would be the scenario.
+  Vec3 SignedVec3(double step) {
+    const double x = Signed(step);
+    const double y = Signed(step);
+    const double z = Signed(step);
+    return Vec3(x, y, z);
+  }
 
  private:
   const uint8_t* data_;
@@ -47,14 +55,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   s.com_box = ComBox(Vec3(-half, -half, 0.0), Vec3(half, half, 2.0 * half));
   std::vector<Vec3> g;
   const int vertices = 1 + in.Byte() % 6;
-  for (int k = 0; k < vertices; ++k) g.push_back(Vec3(in.Signed(1.0 / 32), in.Signed(1.0 / 32), in.Signed(1.0 / 32)));
+  for (int k = 0; k < vertices; ++k) g.push_back(in.SignedVec3(1.0 / 32));
   s.acceleration_polytope = AccelerationPolytope(g);
   Stance stance{"s", {}, StanceAction::kInitial, std::nullopt};
   const int contacts = 1 + in.Byte() % 4;
   for (int c = 0; c < contacts; ++c) {
     const uint8_t kind = in.Byte();
-    const Vec3 position(in.Signed(1.0 / 128), in.Signed(1.0 / 128), std::abs(in.Signed(1.0 / 128)));
-    Vec3 normal(in.Signed(1.0 / 64), in.Signed(1.0 / 64), in.Signed(1.0 / 64));
+    Vec3 position = in.SignedVec3(1.0 / 128);
+    position.z() = std::abs(position.z());
+    Vec3 normal = in.SignedVec3(1.0 / 64);
     if (normal.norm() < 0.1) normal = Vec3::UnitZ();
     const double mu = (in.Byte() % 16) / 8.0;  // 0 … 1.875, zero friction included
     NormalForceBounds bounds;
@@ -62,7 +71,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (kind & 4) bounds.min = std::min(bounds.max / 2, in.Byte() / 32.0);
     const std::string name = "c" + std::to_string(c);
     if (kind & 1) {
-      const Eigen::Vector2d half_extents(0.01 * (1 + in.Byte() % 16), 0.01 * (1 + in.Byte() % 16));
+      const double half_x = 0.01 * (1 + in.Byte() % 16);
+      const double half_y = 0.01 * (1 + in.Byte() % 16);
+      const Eigen::Vector2d half_extents(half_x, half_y);
       stance.contacts.push_back(Contact::Surface(name, position, FrameFromNormal(normal), half_extents, mu, bounds));
     } else {
       stance.contacts.push_back(Contact::Point(name, position, FrameFromNormal(normal), mu, bounds));
@@ -136,7 +147,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         std::all_of(v.failures.begin(), v.failures.end(), [](const VerificationFailure& f) {
           return f.kind == VerificationFailureKind::kEmptySet && f.excess_value <= 1e-9;
         });
-    if (!v.certified && !below_tolerance_emptiness) {
+    // VER-010's known limitation: an unbounded internal force pair whose moment only the rounding
+    // of the LP's moment columns makes nonzero. The claim holds exactly once every generator
+    // weight is ≤ 1e6·F (the verifier checked that); only larger forces break it.
+    const bool beyond_force_bound =
+        !v.failures.empty() && std::all_of(v.failures.begin(), v.failures.end(),
+                                           [](const VerificationFailure& f) { return f.beyond_force_bound; });
+    if (!v.certified && !below_tolerance_emptiness && !beyond_force_bound) {
       std::fprintf(stderr, "%s\n", v.BriefReport().c_str());
       Fail("the floating result is not certified by the exact verifier");
     }

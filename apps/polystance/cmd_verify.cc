@@ -128,7 +128,8 @@ std::vector<Claim> ReadClaims(const nlohmann::json& document, const Scenario& sc
 
 nlohmann::json FailureJson(const std::string& stance, const VerificationFailure& f) {
   nlohmann::json j = {{"stance", stance}, {"kind", ToString(f.kind)}, {"excess", f.excess},
-                      {"excess_value", f.excess_value}, {"detail", f.detail}};
+                      {"excess_value", f.excess_value}, {"detail", f.detail},
+                      {"beyond_force_bound", f.beyond_force_bound}};
   j["vertex"] = f.vertex >= 0 ? nlohmann::json(f.vertex) : nlohmann::json(nullptr);
   j["halfspace"] = f.halfspace >= 0 ? nlohmann::json(f.halfspace) : nlohmann::json(nullptr);
   return j;
@@ -182,7 +183,8 @@ int RunVerify(const VerifyOptions& o) {
     for (const auto& f : v.failures) failures.push_back(FailureJson(c.stance, f));
     if (v.failures.empty() && !v.certified)  // a status that claims nothing
       failures.push_back({{"stance", c.stance}, {"kind", "nothing_to_verify"}, {"vertex", nullptr},
-                          {"halfspace", nullptr}, {"excess", "0"}, {"excess_value", 0.0}, {"detail", v.message}});
+                          {"halfspace", nullptr}, {"excess", "0"}, {"excess_value", 0.0}, {"detail", v.message},
+                          {"beyond_force_bound", false}});
     nlohmann::json p = {{"stance", c.stance}, {"status", ToString(c.status)}, {"certified", v.certified},
                         {"message", v.message}};
     if (!v.emptiness_gap.empty()) p["emptiness_gap"] = v.emptiness_gap;

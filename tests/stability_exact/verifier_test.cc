@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
+#include "polystance/core/scenario_io.h"
 #include "polystance/stability/robust_lp.h"
 #include "polystance/stability_exact/exact_polyhedron.h"
 #include "polystance/testing/random_stances.h"
@@ -282,6 +284,97 @@ TEST(Verifier, VER_007_CertificationMarginShrinksInnerGrowsOuterConsistently) {
     EXPECT_FALSE(o.Validate(&why)) << bad;
     EXPECT_EQ(why.rfind("certification_margin:", 0), 0u) << why;
     EXPECT_EQ(ComputeRobustPolyhedron(s, 0, o).status(), ProjectionStatus::kInvalidOptions);
+  }
+}
+
+// VER-010: the polyhedron fuzzer's input regression_internal_pair_lever.bin, decoded. c2 (frictionless,
+// +z, at the origin) and c3 (at (0, 0, 0.953125), −z inside its cone) form an unbounded internal
+// pair on the z axis: no moment in the scenario, a lever of ≈ 1e−16 in the rounded moment columns.
+// The exact S of those data reaches the box corner (−1.5, 1.5, 3) with forces of ≈ 5e19 N; the
+// floating prisms see only bounded forces, and their outer halfspaces fail exactly.
+Scenario InternalPairLever() {
+  const ScenarioLoadResult loaded = LoadScenarioFromString(
+      R"json({"acceleration_polytope":{"vertices":[[1.15625,0.59375,3.8125],[2.625,1.28125,-3.21875]]},"com_box":{"max":[1.5,1.5,3.0],"min":[-1.5,-1.5,0.0]},"friction_sides":8,"gravity":[0.0,0.0,-9.81],"mass":49.0,"mpc":{"dt":0.15,"horizon":10,"lookahead":2,"weights":{"jerk":0.0001,"state":1.0}},"name":"internal_pair_lever","stances":[{"action":"initial","contacts":[{"fmin":2.96875,"friction":1.75,"name":"c0","position":[0.46875,0.453125,0.1328125],"rotation":[[0.9001623749960802,0.0,-0.43555447264540426],[-0.421496618634482,-0.2520115194074134,-0.8711089452908085],[-0.10976474443606303,0.9677242345244675,-0.22685128783614805]],"type":"point"},{"fmax":458.0,"fmin":0.0,"friction":1.0,"name":"c1","position":[0.2109375,-0.7890625,0.4921875],"rotation":[[0.5095296393217871,2.7755575615628914e-17,0.8604531054349269],[0.7950731529315606,0.3823517927262997,-0.4708139633511864],[-0.3289957874199561,0.9240168324218909,0.19481957104187023]],"type":"point"},{"fmin":0.0,"friction":0.0,"name":"c2","position":[0.0,0.0,0.0],"rotation":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]],"type":"point"},{"fmin":0.0,"friction":1.875,"name":"c3","position":[0.0,0.0,0.953125],"rotation":[[0.7970404265395215,2.7755575615628914e-17,0.603925954452777],[-0.22335290716046483,-0.9290974824067082,0.29477338253052204],[0.5611060838421434,-0.36983492018131103,-0.7405282536742384]],"type":"point"}],"name":"s"}]})json");
+  EXPECT_TRUE(loaded.ok()) << loaded.ProblemReport();
+  return *loaded.scenario;
+}
+
+RobustPolyhedronOptions FuzzerPrisms() {
+  RobustPolyhedronOptions options;
+  options.method = PolyhedronMethod::kPrisms;
+  options.projection.precision = 1e-2;
+  options.projection.max_iterations = 300;
+  return options;
+}
+
+TEST(Verifier, VER_010_FUZ_002_FailureThatOnlyHugeForcesReachIsDiagnosedRegression) {
+  const Scenario s = InternalPairLever();
+  const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, FuzzerPrisms());
+  ASSERT_EQ(r.status(), ProjectionStatus::kOk) << r.projection.message;
+  const PolyhedronVerification v = VerifyRobustPolyhedron(s, 0, r);
+  EXPECT_FALSE(v.certified) << v.BriefReport();
+  ASSERT_FALSE(v.failures.empty());
+  double largest = 0.0;
+  for (const auto& f : v.failures) {
+    EXPECT_EQ(f.kind, VerificationFailureKind::kHalfspaceInvalid) << f.detail;
+    EXPECT_TRUE(f.beyond_force_bound) << f.detail;
+    EXPECT_NE(f.detail.find("only larger forces reach beyond it"), std::string::npos) << f.detail;
+    largest = std::max(largest, f.excess_value);
+  }
+  EXPECT_GT(largest, 1.0);  // 2.19 − 0.0236: far from a rounding
+  EXPECT_EQ(v.fast_certified + v.fallbacks, v.exact_lps);
+  // The corner needs the huge forces: the membership LP with bounded weights is infeasible there.
+  const RobustModel model(s, s.stances[0]);
+  const PolyhedronVerification corner = VerifyPolyhedron(model, {Vec3(-1.5, 1.5, 3.0)}, {});
+  EXPECT_TRUE(corner.certified) << corner.BriefReport();
+  ASSERT_EQ(corner.vertex_evidence.size(), 1u);
+  double force = 0.0;
+  for (const auto& fj : corner.vertex_evidence[0].witness.forces)
+    for (const Vec3& f : fj) force = std::max(force, f.norm());
+  EXPECT_GT(force, 1e6 * model.force_scale());
+
+  // Off: the same failures, undiagnosed.
+  VerifierOptions off;
+  off.force_bound = 0.0;
+  const PolyhedronVerification plain = VerifyRobustPolyhedron(s, 0, r, off);
+  ASSERT_EQ(plain.failures.size(), v.failures.size());
+  for (const auto& f : plain.failures) EXPECT_FALSE(f.beyond_force_bound);
+  EXPECT_LT(plain.exact_lps, v.exact_lps);  // the diagnosis is one more exact LP per failure
+
+  // A halfspace that bounded forces break too is not excused: the first failing one, 0.01 lower.
+  OuterHalfspace lowered = {};
+  for (const auto& h : r.projection.outer.halfspaces) {
+    const OuterHalfspace candidate{Vec3(h.normal.x, h.normal.y, h.normal.z), h.offset, false};
+    if (VerifyPolyhedron(model, {}, {candidate}, off).certified) continue;
+    lowered = candidate;
+    break;
+  }
+  ASSERT_FALSE(lowered.normal.isZero());
+  lowered.offset -= 0.01;
+  const PolyhedronVerification wrong = VerifyPolyhedron(model, {}, {lowered});
+  ASSERT_EQ(CountKind(wrong, VerificationFailureKind::kHalfspaceInvalid), 1);
+  EXPECT_FALSE(wrong.failures[0].beyond_force_bound);
+  EXPECT_NE(wrong.failures[0].detail.find("still above the offset"), std::string::npos) << wrong.failures[0].detail;
+
+  // An "empty" claim on a box that only the huge forces reach: kNotEmpty, diagnosed; on the
+  // fuzzer's box it is not excused (bounded forces reach it).
+  Scenario corner_box = s;
+  corner_box.com_box = ComBox(Vec3(-1.5, 1.3, 2.8), Vec3(-1.3, 1.5, 3.0));
+  ASSERT_EQ(ComputeRobustPolyhedron(corner_box, 0, FuzzerPrisms()).status(), ProjectionStatus::kEmpty);
+  const PolyhedronVerification not_empty = VerifyEmptiness(RobustModel(corner_box, corner_box.stances[0]));
+  ASSERT_EQ(CountKind(not_empty, VerificationFailureKind::kNotEmpty), 1);
+  EXPECT_TRUE(not_empty.failures[0].beyond_force_bound) << not_empty.failures[0].detail;
+  const PolyhedronVerification reachable = VerifyEmptiness(model);
+  ASSERT_EQ(CountKind(reachable, VerificationFailureKind::kNotEmpty), 1);
+  EXPECT_FALSE(reachable.failures[0].beyond_force_bound);
+
+  // Validate: force_bound finite and ≥ 0.
+  for (double bad : {-1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    VerifierOptions o;
+    o.force_bound = bad;
+    std::string why;
+    EXPECT_FALSE(o.Validate(&why));
+    EXPECT_EQ(why.rfind("force_bound:", 0), 0u) << why;
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -63,7 +64,7 @@ void Count(const ExactLpResult& r, PolyhedronVerification* out) {
 }
 
 // One failure with its exact excess (VER-005).
-void AddFailure(PolyhedronVerification* out, VerificationFailureKind kind, int vertex, int halfspace, const Q& excess,
+VerificationFailure& AddFailure(PolyhedronVerification* out, VerificationFailureKind kind, int vertex, int halfspace, const Q& excess,
                 std::string detail) {
   VerificationFailure f;
   f.kind = kind;
@@ -73,12 +74,28 @@ void AddFailure(PolyhedronVerification* out, VerificationFailureKind kind, int v
   f.excess_value = CGAL::to_double(excess);
   f.detail = std::move(detail);
   out->failures.push_back(std::move(f));
+  return out->failures.back();
 }
 
 // The exact box bounds of c': (box − o)/L, exactly.
 void SetExactBox(const RobustModel& model, ExactLp* lp) {
   for (int k = 0; k < 3; ++k)
     lp->SetScaledBounds(k, model.box().min()[k], model.box().max()[k], model.origin()[k], model.length_scale());
+}
+
+// VER-010: the support LP with the exact box and every generator weight λ' ≤ force_bound, i.e.
+// every weight ≤ force_bound·F newtons. Built only when a check fails.
+ExactLp BoundedForceLp(const RobustModel& model, const VerifierOptions& options) {
+  LpProblem<double> problem = BuildRobustLp(model, RobustLpKind::kSupport);
+  const RobustLpLayout layout = LayoutOf(model, RobustLpKind::kSupport);
+  problem.upper.segment(layout.lambda_begin, layout.slack_begin - layout.lambda_begin).setConstant(options.force_bound);
+  ExactLp lp(problem, options.exact, options.lp);
+  SetExactBox(model, &lp);
+  return lp;
+}
+
+std::string ForceBoundText(const RobustModel& model, const VerifierOptions& options) {
+  return "every generator weight ≤ " + Number(options.force_bound) + "·F (F = " + Number(model.force_scale()) + " N)";
 }
 
 // f_ji = F Σ_k λ'_jik g_ik exactly, from the exact LP point.
@@ -159,6 +176,10 @@ bool VerifierOptions::Validate(std::string* why) const {
     if (why) *why = "lp: " + reason;
     return false;
   }
+  if (!(std::isfinite(force_bound) && force_bound >= 0.0)) {
+    if (why) *why = "force_bound: must be finite and >= 0, got " + Number(force_bound);
+    return false;
+  }
   if (why) why->clear();
   return true;
 }
@@ -180,10 +201,12 @@ PolyhedronVerification VerifyPolyhedron(const RobustModel& model, const std::vec
       throw std::invalid_argument("inner_vertices: vertex " + std::to_string(i) + " is not finite");
   PolyhedronVerification out;
   if (InvalidOptions(options, &out)) return out;
-  auto fail = [&](VerificationFailureKind kind, int vertex, int halfspace, const Q& excess, std::string detail) {
-    AddFailure(&out, kind, vertex, halfspace, excess, std::move(detail));
+  auto fail = [&](VerificationFailureKind kind, int vertex, int halfspace, const Q& excess,
+                  std::string detail) -> VerificationFailure& {
+    return AddFailure(&out, kind, vertex, halfspace, excess, std::move(detail));
   };
   ExactLp lp(BuildRobustLp(model, RobustLpKind::kSupport), options.exact, options.lp);
+  std::optional<ExactLp> bounded;  // VER-010, built at the first invalid halfspace
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(lp.cols());
   const Vec3& origin = model.origin();
   const double length = model.length_scale();
@@ -266,10 +289,30 @@ PolyhedronVerification VerifyPolyhedron(const RobustModel& model, const std::vec
       e.support = Text(support);
       e.support_value = CGAL::to_double(support);
       e.slack = Text(slack);
-      if (slack.sign() == CGAL::NEGATIVE)
-        fail(VerificationFailureKind::kHalfspaceInvalid, -1, index, -slack,
-             name + " is invalid: the exact max over P ∩ box is " + Text(support) + " ≈ " +
-                 Number(e.support_value) + ", above the offset by " + Text(-slack));
+      if (slack.sign() == CGAL::NEGATIVE) {
+        std::string detail = name + " is invalid: the exact max over P ∩ box is " + Text(support) + " ≈ " +
+                             Number(e.support_value) + ", above the offset by " + Text(-slack);
+        // VER-010: does the halfspace hold for bounded forces?
+        bool beyond = false;
+        if (options.force_bound > 0.0) {
+          if (!bounded) bounded.emplace(BoundedForceLp(model, options));
+          bounded->SetObjective(objective);
+          const ExactLpResult rb = bounded->Solve();
+          Count(rb, &out);
+          if (rb.status == LpStatus::kInfeasible) {
+            beyond = true;
+            detail += "; with " + ForceBoundText(model, options) + " S is empty: only larger forces reach beyond it";
+          } else if (rb.status == LpStatus::kOptimal) {
+            const Q bounded_support = Q(h.normal.x()) * Q(origin.x()) + Q(h.normal.y()) * Q(origin.y()) +
+                                      Q(h.normal.z()) * Q(origin.z()) - Q(length) * Q(rb.objective);
+            beyond = !(Q(h.offset) < bounded_support);
+            detail += "; with " + ForceBoundText(model, options) + " the exact max is ≈ " +
+                      Number(CGAL::to_double(bounded_support)) +
+                      (beyond ? ", within the offset: only larger forces reach beyond it" : ", still above the offset");
+          }
+        }
+        fail(VerificationFailureKind::kHalfspaceInvalid, -1, index, -slack, std::move(detail)).beyond_force_bound = beyond;
+      }
     } else {
       fail(VerificationFailureKind::kExactSolveFailed, -1, index, Q(0), name + ": " + r.message);
       continue;
@@ -335,8 +378,18 @@ PolyhedronVerification VerifyEmptiness(const RobustModel& model, const VerifierO
   bool empty = false;
   std::array<Q, 3> point;
   if (DecideEmptiness(model, options, &out, &empty, &out.emptiness_gap, &point) && !empty) {
-    AddFailure(&out, VerificationFailureKind::kNotEmpty, -1, -1, Q(0),
-               "claimed empty, but the exact support LP is feasible, e.g. at c ≈ " + PointText(point));
+    std::string detail = "claimed empty, but the exact support LP is feasible, e.g. at c ≈ " + PointText(point);
+    // VER-010: is S empty for bounded forces?
+    bool beyond = false;
+    if (options.force_bound > 0.0) {
+      ExactLp bounded = BoundedForceLp(model, options);
+      bounded.SetObjective(Eigen::VectorXd::Zero(bounded.cols()));
+      const ExactLpResult rb = bounded.Solve();
+      Count(rb, &out);
+      beyond = rb.status == LpStatus::kInfeasible;
+      if (beyond) detail += "; with " + ForceBoundText(model, options) + " it is infeasible: only larger forces make S nonempty";
+    }
+    AddFailure(&out, VerificationFailureKind::kNotEmpty, -1, -1, Q(0), std::move(detail)).beyond_force_bound = beyond;
   }
   Finish(start, &out);
   return out;

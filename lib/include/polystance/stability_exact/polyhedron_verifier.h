@@ -47,6 +47,9 @@ struct VerificationFailure {
   std::string excess;   ///< exact amount of the violation (> 0): nᵀv − b, h − b, the Farkas gap…
   double excess_value = 0.0;
   std::string detail;   ///< one line with the exact numbers
+  /// VER-010 (kHalfspaceInvalid, kNotEmpty): the check holds exactly once every generator weight
+  /// is bounded by VerifierOptions::force_bound·F, so only larger forces make it fail.
+  bool beyond_force_bound = false;
 };
 
 /// Evidence of a robust inner vertex (VER-002): exact generator weights and contact forces.
@@ -73,7 +76,11 @@ struct VerifierOptions {
   ExactLpOptions exact;             ///< the exact simplex (fallback) options
   Simplex<double>::Options lp;      ///< the floating twin whose bases are recomputed exactly
   bool keep_evidence = true;        ///< fill PolyhedronVerification::vertex_evidence / halfspace_evidence
-  /// False, with the reason in *why (`exact: …`, `lp: …`), when either fails Validate.
+  /// VER-010: an invalid outer halfspace or a nonempty "empty" S is checked again with every
+  /// generator weight ≤ force_bound·F (F = model.force_scale()); 0 turns this diagnosis off.
+  double force_bound = 1e6;
+  /// False, with the reason in *why (`exact: …`, `lp: …`, `force_bound: …`), when either fails
+  /// Validate or force_bound is not finite and ≥ 0.
   bool Validate(std::string* why) const;
 };
 

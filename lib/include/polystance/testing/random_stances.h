@@ -27,8 +27,16 @@ inline Scenario RandomStanceScenario(std::mt19937& rng) {
   Stance stance{"s", {}, StanceAction::kInitial, std::nullopt};
   const int contacts = 2 + static_cast<int>(4 * unit(rng));
   for (int c = 0; c < contacts; ++c) {
-    const Vec3 normal(0.8 * u(rng), 0.8 * u(rng), 1.0);
-    const Vec3 position(0.6 * u(rng), 0.6 * u(rng), 0.3 * unit(rng));
+    // One draw per statement: the order of a call's arguments is unspecified, and GCC and clang
+    // differ, so Vec3(u(rng), u(rng), …) gave each compiler other sets. This is the order GCC
+    // used (last argument first), so the sets named in spec/ keep their numbers.
+    const double normal_y = 0.8 * u(rng);
+    const double normal_x = 0.8 * u(rng);
+    const Vec3 normal(normal_x, normal_y, 1.0);
+    const double position_z = 0.3 * unit(rng);
+    const double position_y = 0.6 * u(rng);
+    const double position_x = 0.6 * u(rng);
+    const Vec3 position(position_x, position_y, position_z);
     NormalForceBounds bounds;
     if (unit(rng) < 0.3) bounds.max = 100 + 900 * unit(rng);
     if (unit(rng) < 0.1) bounds.min = 5 * unit(rng);
