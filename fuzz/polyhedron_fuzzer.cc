@@ -149,7 +149,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         });
     // VER-010's known limitation: an unbounded internal force pair whose moment only the rounding
     // of the LP's moment columns makes nonzero. The claim holds exactly once every generator
-    // weight is ≤ 1e6·F (the verifier checked that); only larger forces break it.
+    // weight is ≤ 1e3·F (the verifier checked that); only larger forces break it.
     const bool beyond_force_bound =
         !v.failures.empty() && std::all_of(v.failures.begin(), v.failures.end(),
                                            [](const VerificationFailure& f) { return f.beyond_force_bound; });

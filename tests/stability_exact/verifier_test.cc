@@ -331,7 +331,7 @@ TEST(Verifier, VER_010_FUZ_002_FailureThatOnlyHugeForcesReachIsDiagnosedRegressi
   double force = 0.0;
   for (const auto& fj : corner.vertex_evidence[0].witness.forces)
     for (const Vec3& f : fj) force = std::max(force, f.norm());
-  EXPECT_GT(force, 1e6 * model.force_scale());
+  EXPECT_GT(force, 1e6 * VerifierOptions{}.force_bound * model.force_scale());
 
   // Off: the same failures, undiagnosed.
   VerifierOptions off;

@@ -78,7 +78,7 @@ struct VerifierOptions {
   bool keep_evidence = true;        ///< fill PolyhedronVerification::vertex_evidence / halfspace_evidence
   /// VER-010: an invalid outer halfspace or a nonempty "empty" S is checked again with every
   /// generator weight ≤ force_bound·F (F = model.force_scale()); 0 turns this diagnosis off.
-  double force_bound = 1e6;
+  double force_bound = 1e3;
   /// False, with the reason in *why (`exact: …`, `lp: …`, `force_bound: …`), when either fails
   /// Validate or force_bound is not finite and ≥ 0.
   bool Validate(std::string* why) const;
