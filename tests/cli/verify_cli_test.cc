@@ -65,7 +65,7 @@ TEST(VerifyCli, CLI_003_CLI_020_RunPolyhedraFileIsCertified) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(VerifyCli, CLI_020_TamperedVertexIsNotCertifiedAndNamed) {
+TEST(VerifyCli, CLI_020_VER_010_TamperedVertexIsNotCertifiedAndNamed) {
   nlohmann::json result = Polyhedron("sample:flat_square");
   // Push vertex 2 far out along its direction from the centroid: outside P and the outer polytope.
   auto& vertices = result["inner"]["vertices"];
@@ -98,6 +98,10 @@ TEST(VerifyCli, CLI_020_TamperedVertexIsNotCertifiedAndNamed) {
   const CliRun lowered = Polystance("verify " + Write("lowered.json", cut.dump()) + " sample:flat_square");
   EXPECT_EQ(lowered.status, 1);
   EXPECT_NE(lowered.out.find("halfspace_invalid"), std::string::npos) << lowered.out;
+  // Bounded forces break it too (VER-010): not a failure that only huge forces explain.
+  const auto lowered_report = nlohmann::json::parse(lowered.out);
+  ASSERT_FALSE(lowered_report["failures"].empty());
+  for (const auto& f : lowered_report["failures"]) EXPECT_EQ(f["beyond_force_bound"], false) << f.dump();
 }
 
 // A `degenerate` claim has no inner vertex to prove S ≠ ∅: the verifier proves it by an exact

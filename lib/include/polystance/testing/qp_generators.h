@@ -98,7 +98,9 @@ inline KnownSolutionQp MakeKnownSolutionQp(const KnownSolutionOptions& o, std::u
     if (i >= mi) {
       k.row_sides[i] = QpActiveSide::kEquality;
       p.l[i] = p.u[i] = ax[i];
-      k.y[i] = (coin(rng) < 0.5 ? -1.0 : 1.0) * positive(rng);
+      // Sign first, then size: the operands of * are unsequenced, the draws must not be.
+      const double sign = coin(rng) < 0.5 ? -1.0 : 1.0;
+      k.y[i] = sign * positive(rng);
       continue;
     }
     const bool active = budget > 0 && coin(rng) < o.active_fraction;
