@@ -595,6 +595,31 @@ TEST(Simplex, LP_013_BoundChangeRestartsFromPreviousBasis) {
   EXPECT_THROW(solver.SetVariableBounds(0, 2, 1), std::invalid_argument);
 }
 
+TEST(Simplex, LP_017_ReducedCostsOnlyWhenReported) {
+  std::mt19937 rng(2027);
+  int optimal = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Lp p = testing::RandomBoundedLp(rng, 1 + trial % 4, 3 + trial % 5, trial % 5 != 0);
+    Solver::Options quiet;
+    quiet.report_reduced_costs = false;
+    const auto with = SolveCold(p, {});
+    const auto without = SolveCold(p, quiet);
+    ASSERT_EQ(with.status, without.status) << "trial " << trial;
+    EXPECT_EQ(with.basis, without.basis) << "trial " << trial;
+    EXPECT_EQ(with.iterations, without.iterations);
+    EXPECT_EQ(with.x, without.x);
+    EXPECT_EQ(with.y, without.y);
+    EXPECT_EQ(with.objective, without.objective);
+    EXPECT_EQ(without.reduced_costs.size(), 0);
+    ASSERT_EQ(with.reduced_costs.size(), p.A.cols());
+    if (with.status != LpStatus::kOptimal) continue;
+    ++optimal;
+    const Eigen::VectorXd d = p.c - p.A.transpose() * with.y;
+    EXPECT_LE((with.reduced_costs - d).cwiseAbs().maxCoeff(), 1e-12 * (1 + d.cwiseAbs().maxCoeff())) << "trial " << trial;
+  }
+  EXPECT_GT(optimal, 20);
+}
+
 TEST(Simplex, LP_014_RandomLpsAgreeWithVertexEnumeration) {
   std::mt19937 rng(2026);
   int infeasible = 0;

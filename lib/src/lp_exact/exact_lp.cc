@@ -184,6 +184,7 @@ ExactLpResult Run(const LpProblem<double>& problem, const LpBasis* basis, const 
   const LpProblem<Q> qp = ToExact(problem);
   QSimplex::Options so;
   so.max_iterations = options.max_iterations;
+  so.report_reduced_costs = false;  // Fill reads x and y; ExactlyDualOptimal recomputes d (LP-017)
   QSimplex simplex(so);
   simplex.Load(qp);
   if (basis != nullptr && !basis->empty()) simplex.SetBasis(*basis);
@@ -321,6 +322,7 @@ ExactLp::ExactLp(const LpProblem<double>& problem, const ExactLpOptions& options
   }
   QSimplex::Options so;
   so.max_iterations = std::max(options.max_iterations, 0);
+  so.report_reduced_costs = false;  // Fill reads x and y; ExactlyDualOptimal recomputes d (LP-017)
   impl_->exact.set_options(so);
   impl_->exact.Load(ToExact(problem));
 }

@@ -72,6 +72,7 @@ class ExactSupportOracle {
     length_ = Q(m.length_scale());
     QSimplex::Options so;
     so.max_iterations = options.max_exact_iterations;
+    so.report_reduced_costs = false;  // an answer reads x and the basis only (LP-017)
     exact_.set_options(so);
     exact_.Load(ExactSupportProblem(floating_));
     objective_ = QSimplex::Vector::Zero(exact_.problem().cols());

@@ -80,6 +80,9 @@ class Simplex {
     Pricing pricing = Pricing::kDantzig;
     /// Cap on iterations = pivots + bound flips.
     int max_iterations = 100000;
+    /// false leaves Summary::reduced_costs empty, for callers that read only x, y and the basis:
+    /// forming d over all n columns is ≈ 4 % of an exact polyhedron (LP-017).
+    bool report_reduced_costs = true;
 
     /// False, with the reason in *why, when a tolerance is negative, NaN or ≥ 1, or a count is out of range.
     bool Validate(std::string* why) const;
@@ -92,7 +95,7 @@ class Simplex {
     Scalar objective = Scalar(0);  ///< cᵀx
     Vector x;               ///< primal point (optimal; the last iterate otherwise), n
     Vector y;               ///< row duals, m: optimal ⇒ d = c − Aᵀy satisfies the sign conditions
-    Vector reduced_costs;   ///< d = c − Aᵀy, n
+    Vector reduced_costs;   ///< d = c − Aᵀy, n (empty without Options::report_reduced_costs)
     Vector farkas;          ///< infeasible: y with yᵀb > h(Aᵀy), ‖y‖∞ = 1 (LP-008)
     Vector ray;             ///< unbounded: d with Ad = 0, in the bounds' recession cone, cᵀd < 0, ‖d‖∞ = 1 (LP-009)
     LpBasis basis;          ///< final basis (optimal: an optimal basis to warm start from)

@@ -1171,8 +1171,10 @@ LpStatus Simplex<Scalar>::Solve(Summary* summary) {
   for (Index j = 0; j < n_; ++j) s.objective += problem_.c[j] * x_[j];
   s.y.resize(m_);
   for (Index i = 0; i < m_; ++i) s.y[i] = row_scale_[i] * y_[i];  // duals of the unscaled rows
-  s.reduced_costs.resize(n_);
-  if (dense_pricing_) {
+  s.reduced_costs.resize(options_.report_reduced_costs ? n_ : 0);
+  if (!options_.report_reduced_costs) {
+    // LP-017: nobody reads them.
+  } else if (dense_pricing_) {
     if (!priced_phase2) PriceAll(false);  // cost_ holds c for the structural columns
     for (Index j = 0; j < n_; ++j) s.reduced_costs[j] = d_[j];
   } else {
