@@ -181,10 +181,14 @@ int RunVerify(const VerifyOptions& o) {
     exact_lps += v.exact_lps;
     box_implied += v.box_implied_halfspaces;
     for (const auto& f : v.failures) failures.push_back(FailureJson(c.stance, f));
-    if (v.failures.empty() && !v.certified)  // a status that claims nothing
-      failures.push_back({{"stance", c.stance}, {"kind", "nothing_to_verify"}, {"vertex", nullptr},
-                          {"halfspace", nullptr}, {"excess", "0"}, {"excess_value", 0.0}, {"detail", v.message},
-                          {"beyond_force_bound", false}});
+    if (v.failures.empty() && !v.certified) {  // a status that claims nothing
+      VerificationFailure none;  // FailureJson's fields, with a kind the verifier has no enum for
+      none.excess = "0";
+      none.detail = v.message;
+      nlohmann::json j = FailureJson(c.stance, none);
+      j["kind"] = "nothing_to_verify";
+      failures.push_back(std::move(j));
+    }
     nlohmann::json p = {{"stance", c.stance}, {"status", ToString(c.status)}, {"certified", v.certified},
                         {"message", v.message}};
     if (!v.emptiness_gap.empty()) p["emptiness_gap"] = v.emptiness_gap;

@@ -121,6 +121,23 @@ TEST(VerifyCli, CLI_020_DegenerateClaimGetsAnExactNonemptyPoint) {
   EXPECT_EQ(report["polyhedra"][0]["nonempty_point"].size(), 3u);
 }
 
+// A status that claims no polyhedron is not certified, reported as a failure with the same fields.
+TEST(VerifyCli, CLI_020_StatusThatClaimsNothingIsReportedLikeAFailure) {
+  nlohmann::json result = Polyhedron("sample:flat_square");
+  result["status"] = "numerical_failure";
+  const CliRun run = Polystance("verify " + Write("nothing.json", result.dump()) + " sample:flat_square");
+  EXPECT_EQ(run.status, 1) << run.out << run.err;
+  const auto report = nlohmann::json::parse(run.out);
+  ASSERT_EQ(report["failures"].size(), 1u) << report.dump(2);
+  const auto& f = report["failures"][0];
+  EXPECT_EQ(f["kind"], "nothing_to_verify");
+  EXPECT_EQ(f["excess"], "0");
+  EXPECT_TRUE(f["vertex"].is_null());
+  EXPECT_TRUE(f["halfspace"].is_null());
+  EXPECT_EQ(f["beyond_force_bound"], false);
+  EXPECT_NE(f["detail"].get<std::string>().find("nothing to verify"), std::string::npos);
+}
+
 TEST(VerifyCli, CLI_020_MalformedInputExitsTwoNamingTheField) {
   const nlohmann::json good = Polyhedron("sample:flat_square");
   struct Case {

@@ -83,6 +83,12 @@ void SetExactBox(const RobustModel& model, ExactLp* lp) {
     lp->SetScaledBounds(k, model.box().min()[k], model.box().max()[k], model.origin()[k], model.length_scale());
 }
 
+// h(n) = nᵀo + L·max nᵀc' from an optimal support LP with objective −n on c' (VER-003).
+Q SupportValue(const RobustModel& model, const Vec3& n, const ExactLpResult& r) {
+  const Vec3& o = model.origin();
+  return Q(n.x()) * Q(o.x()) + Q(n.y()) * Q(o.y()) + Q(n.z()) * Q(o.z()) - Q(model.length_scale()) * Q(r.objective);
+}
+
 // VER-010: the support LP with the exact box and every generator weight λ' ≤ force_bound, i.e.
 // every weight ≤ force_bound·F newtons. Built only when a check fails.
 ExactLp BoundedForceLp(const RobustModel& model, const VerifierOptions& options) {
@@ -283,8 +289,7 @@ PolyhedronVerification VerifyPolyhedron(const RobustModel& model, const std::vec
     if (r.status == LpStatus::kInfeasible) {
       e.empty = true;  // every halfspace is valid for the empty set
     } else if (r.status == LpStatus::kOptimal) {
-      const Q support = Q(h.normal.x()) * Q(origin.x()) + Q(h.normal.y()) * Q(origin.y()) +
-                        Q(h.normal.z()) * Q(origin.z()) - Q(length) * Q(r.objective);
+      const Q support = SupportValue(model, h.normal, r);
       const Q slack = Q(h.offset) - support;
       e.support = Text(support);
       e.support_value = CGAL::to_double(support);
@@ -303,8 +308,7 @@ PolyhedronVerification VerifyPolyhedron(const RobustModel& model, const std::vec
             beyond = true;
             detail += "; with " + ForceBoundText(model, options) + " S is empty: only larger forces reach beyond it";
           } else if (rb.status == LpStatus::kOptimal) {
-            const Q bounded_support = Q(h.normal.x()) * Q(origin.x()) + Q(h.normal.y()) * Q(origin.y()) +
-                                      Q(h.normal.z()) * Q(origin.z()) - Q(length) * Q(rb.objective);
+            const Q bounded_support = SupportValue(model, h.normal, rb);
             beyond = !(Q(h.offset) < bounded_support);
             detail += "; with " + ForceBoundText(model, options) + " the exact max is ≈ " +
                       Number(CGAL::to_double(bounded_support)) +
