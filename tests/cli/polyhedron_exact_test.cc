@@ -24,8 +24,13 @@ TEST(PolyhedronExactCli, CLI_005_EXP_001_ExactArithmeticJson) {
     EXPECT_EQ(inner["vertices"][0].size(), 3u);
     EXPECT_TRUE(inner["vertices"][0][0].is_string());
     EXPECT_EQ(inner["halfspaces"][0].size(), 4u);
-    EXPECT_EQ(out["exact"]["gap_volume"], "0");  // a polytope, recovered exactly
-    EXPECT_EQ(inner["volume"], out["exact"]["outer"]["volume"]);
+    if (loop == "exact") {
+      EXPECT_EQ(out["exact"]["gap_volume"], "0");  // a polytope, recovered exactly
+      EXPECT_EQ(inner["volume"], out["exact"]["outer"]["volume"]);
+    } else {  // the exact vertices, cut by rounded directions (EXP-001)
+      EXPECT_NE(out["exact"]["gap_volume"], "0");
+      EXPECT_LE(out["gap"]["volume"].get<double>(), 1e-15);
+    }
     EXPECT_NEAR(out["inner"]["volume"].get<double>(), 0.017415, 1e-5);
     EXPECT_EQ(out["inner"]["vertices"].size(), 8u);
     EXPECT_EQ(out["exact"]["certified_queries"].get<int>() + out["exact"]["fallback_queries"].get<int>(),

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "lp_exact/gmpq_lp_traits.h"
 #include "polystance/lp_exact/exact_lp.h"
 #include "polystance/testing/expect_invalid_argument.h"
 #include "polystance/testing/lp_random.h"
@@ -68,6 +69,45 @@ TEST(ExactLpSession, LPX_010_InvalidBoundsNameTheField) {
   invalid.max_iterations = -1;
   ExactLp never(TwoColumns(1.0, kInf), invalid);
   EXPECT_EQ(never.Solve().status, LpStatus::kInvalidOptions);
+}
+
+// LPX-015: x0 + x1 = 1/3 with x1 = 0: the exact data hold 1/3, the twins fl(1/3); the answer is the
+// exact LP's, where the converted double problem's is fl(1/3).
+TEST(ExactLpSession, LPX_015_ExactDataThatNoDoubleRepresents) {
+  const Lp rounded = TwoColumns(1.0 / 3.0, 0.0);
+  internal::ExactLpData data{{}, rounded, CastLpProblem<long double>(rounded)};
+  data.exact.A.resize(1, 2);
+  data.exact.A << internal::Rational(1), internal::Rational(1);
+  data.exact.b.resize(1);
+  data.exact.b << internal::Rational(1) / internal::Rational(3);
+  data.exact.c = internal::RationalVector::Zero(2);
+  data.exact.lower.resize(2);
+  data.exact.lower << internal::ToRational(-kInf), internal::Rational(0);
+  data.exact.upper.resize(2);
+  data.exact.upper << internal::ToRational(kInf), internal::Rational(0);
+  ExactLp lp(data);
+  lp.SetObjective(Eigen::Vector2d(1.0, 0.0));
+  const ExactLpResult r = lp.Solve();
+  ASSERT_EQ(r.status, LpStatus::kOptimal) << r.BriefReport();
+  EXPECT_TRUE(r.verified);
+  EXPECT_EQ(r.x[0], "1/3");
+  EXPECT_EQ(r.objective, "1/3");
+  ExactLp converted(rounded);
+  converted.SetObjective(Eigen::Vector2d(1.0, 0.0));
+  const ExactLpResult c = converted.Solve();
+  ASSERT_EQ(c.status, LpStatus::kOptimal) << c.BriefReport();
+  EXPECT_NE(c.x[0], "1/3");
+  EXPECT_EQ(c.x_value[0], 1.0 / 3.0);
+
+  internal::ExactLpData wrong = data;
+  wrong.exact.b.resize(2);
+  ExpectInvalidArgument([&] { ExactLp broken(wrong); }, "data");
+  wrong = data;
+  wrong.extended.c.resize(3);
+  ExpectInvalidArgument([&] { ExactLp broken(wrong); }, "data");
+  wrong = data;
+  wrong.floating.b[0] = std::nan("");
+  ExpectInvalidArgument([&] { ExactLp broken(wrong); }, "b");
 }
 
 // fl(2/3) = 2·fl(1/3) and fl(1/3) < 1/3. With x0 + x1 = fl(2/3), x1 ≥ fl(1/3) and x0 fixed at

@@ -10,6 +10,7 @@
 #include "polystance/core/samples.h"
 #include "polystance/core/scenario_io.h"
 #include "polystance/lp/certificates.h"
+#include "polystance/testing/scenario_builders.h"
 
 namespace polystance {
 namespace {
@@ -90,6 +91,73 @@ TEST(RobustLp, STB_003_LpSizesAndLayout) {
   const auto margin = BuildRobustLp(square, RobustLpKind::kMargin, Vec3(0, 0, 0.5));
   EXPECT_EQ(margin.cols(), lp2.cols() + 1);
   EXPECT_EQ(margin.lower[0], margin.upper[0]);
+}
+
+// The entries BuildRobustLp must hold, evaluated directly in double from the model (STB-003).
+void ExpectDirectEvaluation(const RobustModel& model, RobustLpKind kind, const Vec3& com) {
+  const auto lp = BuildRobustLp(model, kind, com);
+  const RobustLpLayout layout = LayoutOf(model, kind);
+  const double length = model.length_scale(), force = model.force_scale();
+  const Vec3& o = model.origin();
+  const Eigen::Index p = static_cast<Eigen::Index>(model.num_points());
+  const int k = model.friction_sides();
+  for (int a = 0; a < 3; ++a) {
+    const double lo = kind == RobustLpKind::kSupport ? (model.box().min()[a] - o[a]) / length : (com[a] - o[a]) / length;
+    const double hi = kind == RobustLpKind::kSupport ? (model.box().max()[a] - o[a]) / length : (com[a] - o[a]) / length;
+    EXPECT_EQ(lp.lower[a], lo);
+    EXPECT_EQ(lp.upper[a], hi);
+  }
+  for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(model.num_vertices()); ++j) {
+    const Vec3 w = model.required_forces()[j] / force;
+    EXPECT_EQ(Vec3(lp.b.segment<3>(6 * j)), w);
+    Mat3 cross;  // [w]×: [w]× c = w × c
+    cross << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
+    EXPECT_EQ(Mat3(lp.A.block<3, 3>(6 * j + 3, 0)), cross);
+    for (Eigen::Index i = 0; i < p; ++i) {
+      const Vec3 rho = (model.points()[i].position - o) / length;
+      for (int g = 0; g < k; ++g) {
+        const Eigen::Index col = layout.lambda_begin + (j * p + i) * k + g;
+        EXPECT_EQ(Vec3(lp.A.block<3, 1>(6 * j, col)), model.Generator(i, g));
+        EXPECT_EQ(Vec3(lp.A.block<3, 1>(6 * j + 3, col)), rho.cross(model.Generator(i, g)));
+      }
+    }
+  }
+}
+
+TEST(RobustLp, STB_011_DoubleInstantiationIsTheDirectEvaluation) {
+  const Scenario wall = Sample("wall_push");
+  const RobustModel bounded(wall, wall.stances[0]);  // force bounds: slack rows
+  ExpectDirectEvaluation(bounded, RobustLpKind::kSupport, Vec3::Zero());
+  ExpectDirectEvaluation(bounded, RobustLpKind::kMembership, Vec3(0.1, 0.05, 0.9));
+  const Scenario three = testing::StaticThreePoints();
+  const RobustModel model(three, three.stances[0]);
+  ExpectDirectEvaluation(model, RobustLpKind::kSupport, Vec3::Zero());
+  const auto margin = BuildRobustLp(model, RobustLpKind::kMargin, Vec3(0.01, 0.05, 0.5));
+  const RobustLpLayout layout = LayoutOf(model, RobustLpKind::kMargin);
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(margin.rows());
+  for (Eigen::Index col = layout.lambda_begin; col < layout.slack_begin; ++col) sum += margin.A.col(col);
+  EXPECT_EQ(Eigen::VectorXd(margin.A.col(layout.margin_column)), sum);
+}
+
+TEST(RobustLp, STB_011_LongDoubleInstantiationRoundsToTheDoubleOne) {
+  const Scenario wall = Sample("wall_push");
+  for (const Stance& stance : wall.stances) {
+    const RobustModel model(wall, stance);
+    const auto d = BuildRobustLp<double>(model, RobustLpKind::kSupport);
+    const auto l = BuildRobustLp<long double>(model, RobustLpKind::kSupport);
+    ASSERT_EQ(d.rows(), l.rows());
+    ASSERT_EQ(d.cols(), l.cols());
+    // Each entry is at most three roundings away in either type: within 4 ulps of the double.
+    const double scale = d.A.cwiseAbs().maxCoeff();
+    for (Eigen::Index j = 0; j < d.cols(); ++j)
+      for (Eigen::Index i = 0; i < d.rows(); ++i)
+        EXPECT_LE(std::abs(static_cast<double>(l.A(i, j)) - d.A(i, j)), 4 * 0x1p-52 * scale) << i << " " << j;
+    for (Eigen::Index j = 0; j < d.cols(); ++j) {
+      if (std::isinf(d.upper[j])) EXPECT_TRUE(std::isinf(l.upper[j]));
+      else EXPECT_NEAR(static_cast<double>(l.upper[j]), d.upper[j], 4 * 0x1p-52 * std::abs(d.upper[j]) + 1e-300);
+      EXPECT_NEAR(static_cast<double>(l.lower[j]), d.lower[j], 4 * 0x1p-52 * std::abs(d.lower[j]) + 1e-300);
+    }
+  }
 }
 
 TEST(RobustLp, STB_004_STB_007_FlatSquareSupportMatchesClosedForm) {

@@ -36,7 +36,10 @@ double Violation(const geometry::Polytope3d& p, const geometry::Vec3d& c) {
 }
 
 TEST(ExactPolyhedron, EXP_001_EXP_002_EXP_005_FlatSquareIsRecoveredExactlyByEveryLoopAndPath) {
-  // A polytope: with precision 0 the exact projection ends with I = O = S, gap exactly 0.
+  // A polytope: with precision 0 the exact loop ends with I = O = S, gap exactly 0. The floating
+  // loop finds every vertex of S exactly (I = S) but cuts with rounded directions: S's side facets
+  // have normals ∝ (w_z, 0, w_x) of the exact w'_j, no double direction is parallel to them, and
+  // O exceeds S by a rounding (STB-011: the LP's data are exact).
   const Scenario s = FlatSquare(0.1, 10.0, 0.5, kLo, kHi);
   const double k = 0.5 / 9.81;
   const double volume = 4.0 / (3.0 * k) * (std::pow(0.1 - k * 0.2, 3) - std::pow(0.1 - k * 1.2, 3));
@@ -48,8 +51,13 @@ TEST(ExactPolyhedron, EXP_001_EXP_002_EXP_005_FlatSquareIsRecoveredExactlyByEver
       EXPECT_EQ(r.rounded_inner_points, 0);
       SCOPED_TRACE(std::string(ToString(loop)) + " " + ToString(path));
       ASSERT_EQ(r.status, ProjectionStatus::kOk) << r.message;
-      EXPECT_EQ(r.gap_volume, "0");
-      EXPECT_EQ(r.inner.volume, r.outer.volume);
+      if (loop == ExactLoop::kExact) {
+        EXPECT_EQ(r.gap_volume, "0");
+        EXPECT_EQ(r.inner.volume, r.outer.volume);
+      } else {
+        EXPECT_GE(r.gap_volume_value, 0.0);
+        EXPECT_LE(r.gap_volume_value, 1e-15 * volume);
+      }
       EXPECT_EQ(r.inner.vertices.size(), 8u);
       EXPECT_NEAR(r.inner.volume_value, volume, 1e-12);
       if (reference_volume.empty()) reference_volume = r.inner.volume;

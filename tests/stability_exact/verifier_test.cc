@@ -179,6 +179,23 @@ TEST(Verifier, VER_006_EmptinessIsCertifiedByAnExactFarkasGap) {
   EXPECT_EQ(CountKind(wrong, VerificationFailureKind::kNotEmpty), 1);
 }
 
+// A `degenerate` or `ok` claim with nothing to show on an empty S (μ = 0 against a horizontal
+// acceleration) fails as kEmptySet, its excess the exact Farkas gap of the emptiness proof.
+TEST(Verifier, VER_008_NonemptyClaimOnAnEmptySetFailsWithTheFarkasGap) {
+  const Scenario empty = FlatSquare(0.1, 0.0, 0.5, Vec3(-0.5, -0.5, 0.0), Vec3(0.5, 0.5, 1.0));
+  const RobustModel model(empty, empty.stances[0]);
+  const PolyhedronVerification proof = VerifyEmptiness(model);
+  ASSERT_TRUE(proof.certified) << proof.BriefReport();
+  for (ProjectionStatus status : {ProjectionStatus::kDegenerate, ProjectionStatus::kOk}) {
+    const PolyhedronVerification v = VerifyClaim(model, status, {}, {});
+    EXPECT_FALSE(v.certified) << v.BriefReport();
+    ASSERT_EQ(CountKind(v, VerificationFailureKind::kEmptySet), 1) << v.BriefReport();
+    EXPECT_GT(v.failures.front().excess_value, 0.0);
+    EXPECT_EQ(v.failures.front().excess, proof.emptiness_gap);
+    EXPECT_FALSE(v.nonemptiness_checked);
+  }
+}
+
 // A nonempty claim with no inner vertex must prove S ≠ ∅ (VER-008): the flat square's S is
 // nonempty, so an `ok` or `degenerate` claim with nothing else passes with an exact point of S.
 TEST(Verifier, VER_008_NonemptyClaimWithoutVerticesIsProvedByAnExactPoint) {
@@ -210,12 +227,13 @@ TEST(Verifier, VER_008_NonemptyClaimWithoutVerticesIsProvedByAnExactPoint) {
 }
 
 // Regression (EXP-004's agreement report, random sets 216 and 908 at ε = 1e−2; also at the
-// default options): S is exactly empty, by an exact Farkas gap of ~1e−9 relative, yet the floating
-// LPs find points within their primal tolerance, all at one spot, so the floating result is
-// `degenerate` (dimension 0). It has no inner vertex and no outer halfspace, and was certified
-// vacuously; now the verifier finds S empty and refuses it (VER-008, a known limitation of the
-// floating path: emptiness below its tolerance is invisible to it). The exact path says `empty`.
-TEST(Verifier, VER_008_EXP_003_DegenerateClaimOnAnExactlyEmptySetIsRefusedRegression) {
+// default options): S is a single point, and the floating LPs find it within their primal
+// tolerance, so the floating result is `degenerate` (dimension 0) with no inner vertex and no outer
+// halfspace. While the exact LP held the double LP's rounded moment columns, S of those data was
+// exactly empty by a Farkas gap of ~1e−17 and the verifier refused the claim (kEmptySet, a known
+// limitation of VER-009). With the LP's data exact (STB-011) S is the point: the claim is
+// certified by one exactly robust CoM, an emptiness claim is refused, and the exact path agrees.
+TEST(Verifier, VER_008_EXP_003_STB_011_DegenerateClaimOnAOnePointSetIsCertifiedRegression) {
   const std::vector<Scenario> sets = testing::RandomStanceScenarios(20261215, 909);
   for (int index : {216, 908}) {
     SCOPED_TRACE("random set " + std::to_string(index));
@@ -224,16 +242,15 @@ TEST(Verifier, VER_008_EXP_003_DegenerateClaimOnAnExactlyEmptySetIsRefusedRegres
     ASSERT_EQ(r.status(), ProjectionStatus::kDegenerate);
     EXPECT_TRUE(r.projection.inner.vertices.empty());
     const PolyhedronVerification v = VerifyRobustPolyhedron(s, 0, r);
-    EXPECT_FALSE(v.certified) << v.BriefReport();
-    ASSERT_EQ(CountKind(v, VerificationFailureKind::kEmptySet), 1) << v.BriefReport();
-    EXPECT_GT(v.failures.front().excess_value, 0.0);
-    EXPECT_FALSE(v.nonemptiness_checked);
+    EXPECT_TRUE(v.certified) << v.BriefReport();
+    EXPECT_TRUE(v.nonemptiness_checked);
+    EXPECT_EQ(v.exact_lps, 1);
     const PolyhedronVerification empty = VerifyEmptiness(RobustModel(s, s.stances[0]));
-    EXPECT_TRUE(empty.certified) << empty.BriefReport();
-    EXPECT_EQ(empty.emptiness_gap, v.failures.front().excess);
+    EXPECT_FALSE(empty.certified) << empty.BriefReport();
+    EXPECT_EQ(CountKind(empty, VerificationFailureKind::kNotEmpty), 1) << empty.BriefReport();
     ExactPolyhedronOptions eo;
     eo.projection.precision = 1e-2;
-    EXPECT_EQ(ComputeExactPolyhedron(s, 0, eo).status, ProjectionStatus::kEmpty);
+    EXPECT_EQ(ComputeExactPolyhedron(s, 0, eo).status, ProjectionStatus::kDegenerate);
   }
 }
 
@@ -287,16 +304,21 @@ TEST(Verifier, VER_007_CertificationMarginShrinksInnerGrowsOuterConsistently) {
   }
 }
 
-// VER-010: the polyhedron fuzzer's input regression_internal_pair_lever.bin, decoded. c2 (frictionless,
-// +z, at the origin) and c3 (at (0, 0, 0.953125), −z inside its cone) form an unbounded internal
-// pair on the z axis: no moment in the scenario, a lever of ≈ 1e−16 in the rounded moment columns.
-// The exact S of those data reaches the box corner (−1.5, 1.5, 3) with forces of ≈ 5e19 N; the
-// floating prisms see only bounded forces, and their outer halfspaces fail exactly.
-Scenario InternalPairLever() {
+// VER-010: the polyhedron fuzzer's input regression_internal_pair_lever.bin, decoded, with c3 moved
+// by 2⁻⁵² m along x. c2 (frictionless, +z, at the origin) and c3 (at (2⁻⁵², 0, 0.953125), −z
+// inside its cone) form an unbounded internal pair with a lever of 2⁻⁵² m in the data: the exact S
+// reaches the box edge point (−1.5, 0, 3) with forces of ≈ 5e18 N; the floating prisms see only
+// bounded forces, and their outer halfspaces fail exactly. (On the fuzzer's own input, c3 at
+// x = 0, the lever was the rounding of the double LP's moment columns; with the LP's data exact,
+// STB-011, that scenario is certified: FUZ-002's replay.)
+Scenario InternalPairWithTinyLever() {
   const ScenarioLoadResult loaded = LoadScenarioFromString(
       R"json({"acceleration_polytope":{"vertices":[[1.15625,0.59375,3.8125],[2.625,1.28125,-3.21875]]},"com_box":{"max":[1.5,1.5,3.0],"min":[-1.5,-1.5,0.0]},"friction_sides":8,"gravity":[0.0,0.0,-9.81],"mass":49.0,"mpc":{"dt":0.15,"horizon":10,"lookahead":2,"weights":{"jerk":0.0001,"state":1.0}},"name":"internal_pair_lever","stances":[{"action":"initial","contacts":[{"fmin":2.96875,"friction":1.75,"name":"c0","position":[0.46875,0.453125,0.1328125],"rotation":[[0.9001623749960802,0.0,-0.43555447264540426],[-0.421496618634482,-0.2520115194074134,-0.8711089452908085],[-0.10976474443606303,0.9677242345244675,-0.22685128783614805]],"type":"point"},{"fmax":458.0,"fmin":0.0,"friction":1.0,"name":"c1","position":[0.2109375,-0.7890625,0.4921875],"rotation":[[0.5095296393217871,2.7755575615628914e-17,0.8604531054349269],[0.7950731529315606,0.3823517927262997,-0.4708139633511864],[-0.3289957874199561,0.9240168324218909,0.19481957104187023]],"type":"point"},{"fmin":0.0,"friction":0.0,"name":"c2","position":[0.0,0.0,0.0],"rotation":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]],"type":"point"},{"fmin":0.0,"friction":1.875,"name":"c3","position":[0.0,0.0,0.953125],"rotation":[[0.7970404265395215,2.7755575615628914e-17,0.603925954452777],[-0.22335290716046483,-0.9290974824067082,0.29477338253052204],[0.5611060838421434,-0.36983492018131103,-0.7405282536742384]],"type":"point"}],"name":"s"}]})json");
   EXPECT_TRUE(loaded.ok()) << loaded.ProblemReport();
-  return *loaded.scenario;
+  Scenario s = *loaded.scenario;
+  Contact& c3 = s.stances[0].contacts[3];
+  c3 = Contact::Point("c3", Vec3(0x1p-52, 0.0, 0.953125), c3.frame(), c3.friction(), c3.bounds());
+  return s;
 }
 
 RobustPolyhedronOptions FuzzerPrisms() {
@@ -307,8 +329,33 @@ RobustPolyhedronOptions FuzzerPrisms() {
   return options;
 }
 
+// The polyhedron fuzzer's regression_static_pure_normal_force.bin (testing::StaticThreePoints):
+// P ∩ box is the prism over the triangle c0 c1 c2. While the exact LP used the double LP's rounded
+// moment columns, c1's pure normal force had a z-moment of ≈ 1e−17 there, its weights were forced
+// to 0 and every point of the triangle was exactly not robust (Farkas gaps ≈ 1e−26); with the
+// LP's data exact (STB-011) the floating results of both methods are certified.
+TEST(Verifier, VER_009_FUZ_002_STB_011_StaticPureNormalForceIsCertifiedRegression) {
+  const Scenario s = testing::StaticThreePoints();
+  const RobustModel model(s, s.stances[0]);
+  for (const RobustPolyhedronOptions& options : {FuzzerPrisms(), RobustPolyhedronOptions{}}) {
+    SCOPED_TRACE(ToString(options.method));
+    const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, options);
+    ASSERT_EQ(r.status(), ProjectionStatus::kOk) << r.projection.message;
+    const PolyhedronVerification v = VerifyRobustPolyhedron(s, 0, r);
+    EXPECT_TRUE(v.certified) << v.BriefReport();
+  }
+  // Inside the triangle, c1 carries weight: exactly robust, with exact witness forces on c1.
+  const PolyhedronVerification inside = VerifyPolyhedron(model, {Vec3(0.03, 0.03, 0.5), Vec3(0.01953125, 0.0078125, 0.5)}, {});
+  ASSERT_TRUE(inside.certified) << inside.BriefReport();
+  ASSERT_EQ(inside.vertex_evidence.size(), 2u);
+  EXPECT_GT(inside.vertex_evidence[0].witness.forces[0][1].z(), 0.0);
+  EXPECT_LE(inside.vertex_evidence[0].check.newton_euler_residual, 1e-12);
+  // Outside it (beyond the edge c0 c2, away from c1): exactly not robust.
+  EXPECT_FALSE(VerifyPolyhedron(model, {Vec3(0.03, -0.02, 0.5)}, {}).certified);
+}
+
 TEST(Verifier, VER_010_FUZ_002_FailureThatOnlyHugeForcesReachIsDiagnosedRegression) {
-  const Scenario s = InternalPairLever();
+  const Scenario s = InternalPairWithTinyLever();
   const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, FuzzerPrisms());
   ASSERT_EQ(r.status(), ProjectionStatus::kOk) << r.projection.message;
   const PolyhedronVerification v = VerifyRobustPolyhedron(s, 0, r);
@@ -325,7 +372,7 @@ TEST(Verifier, VER_010_FUZ_002_FailureThatOnlyHugeForcesReachIsDiagnosedRegressi
   EXPECT_EQ(v.fast_certified + v.fallbacks, v.exact_lps);
   // The corner needs the huge forces: the membership LP with bounded weights is infeasible there.
   const RobustModel model(s, s.stances[0]);
-  const PolyhedronVerification corner = VerifyPolyhedron(model, {Vec3(-1.5, 1.5, 3.0)}, {});
+  const PolyhedronVerification corner = VerifyPolyhedron(model, {Vec3(-1.5, 0.0, 3.0)}, {});
   EXPECT_TRUE(corner.certified) << corner.BriefReport();
   ASSERT_EQ(corner.vertex_evidence.size(), 1u);
   double force = 0.0;
@@ -359,7 +406,7 @@ TEST(Verifier, VER_010_FUZ_002_FailureThatOnlyHugeForcesReachIsDiagnosedRegressi
   // An "empty" claim on a box that only the huge forces reach: kNotEmpty, diagnosed; on the
   // fuzzer's box it is not excused (bounded forces reach it).
   Scenario corner_box = s;
-  corner_box.com_box = ComBox(Vec3(-1.5, 1.3, 2.8), Vec3(-1.3, 1.5, 3.0));
+  corner_box.com_box = ComBox(Vec3(-1.5, -0.1, 2.8), Vec3(-1.3, 0.1, 3.0));
   ASSERT_EQ(ComputeRobustPolyhedron(corner_box, 0, FuzzerPrisms()).status(), ProjectionStatus::kEmpty);
   const PolyhedronVerification not_empty = VerifyEmptiness(RobustModel(corner_box, corner_box.stances[0]));
   ASSERT_EQ(CountKind(not_empty, VerificationFailureKind::kNotEmpty), 1);

@@ -64,6 +64,12 @@ LpProblem<Q> ToExact(const LpProblem<double>& p) {
   return q;
 }
 
+// ToExact after LpProblem::CheckContract (LPX-007): no NaN or misplaced ∞ reaches the rationals.
+LpProblem<Q> ToExactChecked(const LpProblem<double>& p) {
+  p.CheckContract();
+  return ToExact(p);
+}
+
 void Export(const RationalVector& v, std::vector<std::string>* text, Eigen::VectorXd* value) {
   text->resize(static_cast<std::size_t>(v.size()));
   value->resize(v.size());
@@ -307,8 +313,21 @@ struct ExactLp::Impl {
 
 ExactLp::ExactLp(const LpProblem<double>& problem, const ExactLpOptions& options,
                  const Simplex<double>::Options& floating_options)
+    : ExactLp(internal::ExactLpData{ToExactChecked(problem), problem, CastLpProblem<long double>(problem)}, options,
+              floating_options) {}
+
+ExactLp::ExactLp(const internal::ExactLpData& data, const ExactLpOptions& options,
+                 const Simplex<double>::Options& floating_options)
     : impl_(std::make_unique<Impl>()) {
+  const LpProblem<double>& problem = data.floating;
   problem.CheckContract();
+  auto same_shape = [&](const auto& q) {
+    return q.A.rows() == problem.rows() && q.A.cols() == problem.cols() && q.b.size() == problem.rows() &&
+           q.c.size() == problem.cols() && q.lower.size() == problem.cols() && q.upper.size() == problem.cols();
+  };
+  if (!same_shape(data.exact)) throw std::invalid_argument("data: the exact LP's sizes differ from the floating twin's");
+  if (!same_shape(data.extended))
+    throw std::invalid_argument("data: the long double twin's sizes differ from the floating twin's");
   std::string why;
   if (!floating_options.Validate(&why)) throw std::invalid_argument("floating_options: " + why);
   impl_->options = options;
@@ -318,13 +337,13 @@ ExactLp::ExactLp(const LpProblem<double>& problem, const ExactLpOptions& options
   impl_->floating.Load(problem);
   if (options.precision_boost) {
     impl_->boost.set_options(PrecisionBoostOptions());
-    impl_->boost.Load(CastLpProblem<long double>(problem));
+    impl_->boost.Load(data.extended);
   }
   QSimplex::Options so;
   so.max_iterations = std::max(options.max_iterations, 0);
   so.report_reduced_costs = false;  // Fill reads x and y; ExactlyDualOptimal recomputes d (LP-017)
   impl_->exact.set_options(so);
-  impl_->exact.Load(ToExact(problem));
+  impl_->exact.Load(data.exact);
 }
 
 ExactLp::~ExactLp() = default;

@@ -74,6 +74,14 @@ inline Rational ToRational(double x) {
   return Rational(x);
 }
 
+/// One LP in the three arithmetics of ExactLp (LPX-015): the exact data, and the same data rounded
+/// to double (the floating solve) and to long double (the precision boost, LPX-014).
+struct ExactLpData {
+  LpProblem<Rational> exact;
+  LpProblem<double> floating;
+  LpProblem<long double> extended;
+};
+
 /// "p/q" in lowest terms, or "p" for an integer.
 std::string RationalString(const Rational& x);
 

@@ -1,6 +1,7 @@
 // The robust-equilibrium LP: support function, membership with evidence, margin
 // (spec/stability.md STB-003…STB-009).
 #include "polystance/stability/robust_lp.h"
+#include "polystance/stability/robust_lp_impl.h"
 
 #include <cmath>
 #include <limits>
@@ -29,13 +30,6 @@ LpStatus SolveWithStallFallback(Simplex<double>& lp, const Simplex<double>::Opti
   return status;
 }
 
-// [w]× c = w × c.
-Mat3 CrossMatrix(const Vec3& w) {
-  Mat3 m;
-  m << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
-  return m;
-}
-
 void CheckVector(const Vec3& v, const char* name) {
   if (!v.allFinite()) throw std::invalid_argument(std::string(name) + ": must be a finite 3-vector");
 }
@@ -56,68 +50,8 @@ RobustLpLayout LayoutOf(const RobustModel& model, RobustLpKind kind) {
   return layout;
 }
 
-LpProblem<double> BuildRobustLp(const RobustModel& model, RobustLpKind kind, const Vec3& com) {
-  CheckVector(com, "com");
-  const RobustLpLayout layout = LayoutOf(model, kind);
-  const Eigen::Index v = static_cast<Eigen::Index>(model.num_vertices());
-  const Eigen::Index p = static_cast<Eigen::Index>(model.num_points());
-  const int k = model.friction_sides();
-  const auto& bounded = model.bounded_points();
-  const Eigen::Index nb = static_cast<Eigen::Index>(bounded.size());
-  const double inf = std::numeric_limits<double>::infinity();
-  const double length = model.length_scale(), force = model.force_scale();
-  const Vec3& origin = model.origin();
-
-  LpProblem<double> lp;
-  lp.A = Eigen::MatrixXd::Zero(layout.rows, layout.cols);
-  lp.b = Eigen::VectorXd::Zero(layout.rows);
-  lp.c = Eigen::VectorXd::Zero(layout.cols);
-  lp.lower = Eigen::VectorXd::Zero(layout.cols);
-  lp.upper = Eigen::VectorXd::Constant(layout.cols, inf);
-  if (kind == RobustLpKind::kSupport) {
-    lp.lower.head<3>() = (model.box().min() - origin) / length;
-    lp.upper.head<3>() = (model.box().max() - origin) / length;
-  } else {
-    lp.lower.head<3>() = lp.upper.head<3>() = (com - origin) / length;
-  }
-  if (kind == RobustLpKind::kMargin) {
-    lp.lower[layout.margin_column] = -inf;
-    lp.upper[layout.margin_column] = 1.0;
-    lp.c[layout.margin_column] = -1.0;
-  }
-  for (Eigen::Index j = 0; j < v; ++j) {
-    // Σ_i G_i λ'_ji = w'_j and Σ_i ρ_i × G_i λ'_ji + w'_j × c' = 0 (STB-003).
-    const Vec3 w = model.required_forces()[j] / force;
-    lp.b.segment<3>(6 * j) = w;
-    lp.A.block<3, 3>(6 * j + 3, 0) = CrossMatrix(w);
-    for (Eigen::Index i = 0; i < p; ++i) {
-      const Vec3 rho = (model.points()[i].position - origin) / length;
-      for (int g = 0; g < k; ++g) {
-        const Eigen::Index col = layout.lambda_begin + (j * p + i) * k + g;
-        const Vec3 gen = model.Generator(i, g);
-        lp.A.block<3, 1>(6 * j, col) = gen;
-        lp.A.block<3, 1>(6 * j + 3, col) = rho.cross(gen);
-      }
-    }
-    // fmin ≤ Σ_k λ_jik ≤ fmax through s'_jb = Σ_k λ'_jik with fmin/F ≤ s' ≤ fmax/F.
-    for (Eigen::Index b = 0; b < nb; ++b) {
-      const Eigen::Index row = 6 * v + j * nb + b;
-      const Eigen::Index i = static_cast<Eigen::Index>(bounded[b]);
-      for (int g = 0; g < k; ++g) lp.A(row, layout.lambda_begin + (j * p + i) * k + g) = 1.0;
-      const Eigen::Index slack = layout.slack_begin + j * nb + b;
-      lp.A(row, slack) = -1.0;
-      const NormalForceBounds& bounds = model.points()[i].bounds;
-      lp.lower[slack] = bounds.min / force;
-      lp.upper[slack] = std::isfinite(bounds.max) ? bounds.max / force : inf;
-    }
-  }
-  if (kind == RobustLpKind::kMargin) {
-    // λ' = ν + t·1: the t column is the sum of all generator columns (STB-008).
-    for (Eigen::Index col = layout.lambda_begin; col < layout.slack_begin; ++col)
-      lp.A.col(layout.margin_column) += lp.A.col(col);
-  }
-  return lp;
-}
+template LpProblem<double> BuildRobustLp<double>(const RobustModel&, RobustLpKind, const Vec3&);
+template LpProblem<long double> BuildRobustLp<long double>(const RobustModel&, RobustLpKind, const Vec3&);
 
 RobustLp::RobustLp(RobustModel model, const Simplex<double>::Options& options)
     : model_(std::move(model)), options_(options), support_(options), membership_(options), margin_(options) {

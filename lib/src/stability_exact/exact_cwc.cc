@@ -10,6 +10,7 @@
 #include "lp_exact/gmpq_lp_traits.h"
 #include "polystance/geometry/gmpq_traits.h"
 #include "polystance/stability/cwc_core.h"
+#include "stability_exact/exact_robust_lp.h"
 
 namespace polystance {
 namespace {

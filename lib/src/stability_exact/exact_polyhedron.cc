@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "lp_exact/gmpq_lp_traits.h"
+#include "stability_exact/exact_robust_lp.h"
 #include "polystance/geometry/gmpq_traits.h"
 #include "polystance/stability/recursive_projection.h"
 #include "polystance/stability/robust_lp.h"
@@ -35,33 +36,6 @@ double MillisecondsSince(Clock::time_point start) {
 
 QVec3 ToExact(const Vec3& v) { return {Q(v.x()), Q(v.y()), Q(v.z())}; }
 
-// The support LP of `lp` in rationals, with the bounds of c' = (c − o)/L computed exactly from
-// the box (the double LP holds them rounded).
-LpProblem<Q> ExactSupportProblem(const RobustLp& lp) {
-  const LpProblem<double>& p = lp.support_problem();
-  LpProblem<Q> q;
-  q.A.resize(p.rows(), p.cols());
-  for (Eigen::Index j = 0; j < p.cols(); ++j)
-    for (Eigen::Index i = 0; i < p.rows(); ++i) q.A(i, j) = ToRational(p.A(i, j));
-  q.b.resize(p.rows());
-  for (Eigen::Index i = 0; i < p.rows(); ++i) q.b[i] = ToRational(p.b[i]);
-  q.c = LpProblem<Q>::Vector::Zero(p.cols());
-  q.lower.resize(p.cols());
-  q.upper.resize(p.cols());
-  for (Eigen::Index j = 0; j < p.cols(); ++j) {
-    q.lower[j] = ToRational(p.lower[j]);
-    q.upper[j] = ToRational(p.upper[j]);
-  }
-  const RobustModel& model = lp.model();
-  const QVec3 origin = ToExact(model.origin());
-  const Q length(model.length_scale());
-  for (int axis = 0; axis < 3; ++axis) {
-    q.lower[axis] = (Q(model.box().min()[axis]) - origin[axis]) / length;
-    q.upper[axis] = (Q(model.box().max()[axis]) - origin[axis]) / length;
-  }
-  return q;
-}
-
 // h(d) = max dᵀc over S, exactly (EXP-002): the point is an exact vertex of S, the value dᵀpoint.
 class ExactSupportOracle {
  public:
@@ -74,10 +48,10 @@ class ExactSupportOracle {
     so.max_iterations = options.max_exact_iterations;
     so.report_reduced_costs = false;  // an answer reads x and the basis only (LP-017)
     exact_.set_options(so);
-    exact_.Load(ExactSupportProblem(floating_));
+    exact_.Load(BuildRobustLp<Q>(m, RobustLpKind::kSupport));  // exact data (STB-011)
     objective_ = QSimplex::Vector::Zero(exact_.problem().cols());
     if (options.precision_boost && options.support_path == ExactSupportPath::kCertified) {
-      // EXP-006: the support LP's double data widened (exact in long double), objective set per
+      // EXP-006: the floating support LP's data widened (exact in long double), objective set per
       // query; when the capped solve ends without a verdict the double basis is kept.
       boost_.set_options(PrecisionBoostOptions());
       boost_.Load(CastLpProblem<long double>(floating_.support_problem()));

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "polystance/stability/robust_lp.h"
+#include "stability_exact/exact_robust_lp.h"
 
 namespace polystance {
 namespace {
@@ -92,12 +93,13 @@ Q SupportValue(const RobustModel& model, const Vec3& n, const ExactLpResult& r) 
 // VER-010: the support LP with the exact box and every generator weight λ' ≤ force_bound, i.e.
 // every weight ≤ force_bound·F newtons. Built only when a check fails.
 ExactLp BoundedForceLp(const RobustModel& model, const VerifierOptions& options) {
-  LpProblem<double> problem = BuildRobustLp(model, RobustLpKind::kSupport);
+  internal::ExactLpData data = internal::ExactRobustLpData(model, RobustLpKind::kSupport);
   const RobustLpLayout layout = LayoutOf(model, RobustLpKind::kSupport);
-  problem.upper.segment(layout.lambda_begin, layout.slack_begin - layout.lambda_begin).setConstant(options.force_bound);
-  ExactLp lp(problem, options.exact, options.lp);
-  SetExactBox(model, &lp);
-  return lp;
+  const Eigen::Index begin = layout.lambda_begin, count = layout.slack_begin - layout.lambda_begin;
+  data.exact.upper.segment(begin, count).setConstant(Q(options.force_bound));
+  data.floating.upper.segment(begin, count).setConstant(options.force_bound);
+  data.extended.upper.segment(begin, count).setConstant(options.force_bound);
+  return ExactLp(data, options.exact, options.lp);
 }
 
 std::string ForceBoundText(const RobustModel& model, const VerifierOptions& options) {
@@ -211,7 +213,7 @@ PolyhedronVerification VerifyPolyhedron(const RobustModel& model, const std::vec
                   std::string detail) -> VerificationFailure& {
     return AddFailure(&out, kind, vertex, halfspace, excess, std::move(detail));
   };
-  ExactLp lp(BuildRobustLp(model, RobustLpKind::kSupport), options.exact, options.lp);
+  ExactLp lp(internal::ExactRobustLpData(model, RobustLpKind::kSupport), options.exact, options.lp);
   std::optional<ExactLp> bounded;  // VER-010, built at the first invalid halfspace
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(lp.cols());
   const Vec3& origin = model.origin();
@@ -348,7 +350,7 @@ namespace {
 // Returns false, with a kExactSolveFailed failure in *out, when the exact simplex gives no verdict.
 bool DecideEmptiness(const RobustModel& model, const VerifierOptions& options, PolyhedronVerification* out,
                      bool* empty, std::string* gap, std::array<Q, 3>* point) {
-  ExactLp lp(BuildRobustLp(model, RobustLpKind::kSupport), options.exact, options.lp);
+  ExactLp lp(internal::ExactRobustLpData(model, RobustLpKind::kSupport), options.exact, options.lp);
   SetExactBox(model, &lp);
   lp.SetObjective(Eigen::VectorXd::Zero(lp.cols()));
   const ExactLpResult r = lp.Solve();

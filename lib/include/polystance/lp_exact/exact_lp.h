@@ -96,6 +96,10 @@ ExactLpResult CertifyFloatingOptimum(const LpProblem<double>& problem, const Sim
 bool CheckFarkasExact(const LpProblem<double>& problem, const Eigen::VectorXd& y, std::string* gap = nullptr);
 
 
+namespace internal {
+struct ExactLpData;  // exact data beside its floating twins: lp_exact/gmpq_lp_traits.h (LPX-015)
+}  // namespace internal
+
 /// One LP held in rationals and in double side by side, re-solved for many objectives and column
 /// bounds (LPX-010). A column's bounds may be exact rationals that no double represents: given as
 /// (value − origin)/scale of doubles — e.g. a normalized CoM coordinate c' = (v − o)/L, which
@@ -106,6 +110,12 @@ class ExactLp {
   /// (LPX-007) and (`floating_options: …`) if they fail Validate; invalid exact options make every
   /// Solve return kInvalidOptions (LPX-008).
   explicit ExactLp(const LpProblem<double>& problem, const ExactLpOptions& options = {},
+                   const Simplex<double>::Options& floating_options = {});
+  /// An LP whose exact data no double represents (LPX-015): the rationals of `data.exact` are the
+  /// LP, `data.floating` and `data.extended` its rounded twins for the double solve and the
+  /// precision boost. Throws std::invalid_argument (`data: …`) when the three differ in size, and
+  /// as above for the floating twin and the options.
+  explicit ExactLp(const internal::ExactLpData& data, const ExactLpOptions& options = {},
                    const Simplex<double>::Options& floating_options = {});
   ~ExactLp();
   ExactLp(ExactLp&&) noexcept;

@@ -60,13 +60,13 @@ struct CwcCoreResult {
 
 /// The wrench data of the stance's robust LP (STB-003) as T: per point the generator columns
 /// (g_ik, ρ_i × g_ik) of vertex 0 (the same for every vertex), the bounds of Σ_k λ'_ik (fmin/F,
-/// fmax/F), w'_j = w_j/F, and o, L and the box, each double converted by NumberTraits<T>::FromDouble
-/// (exact for rationals). This is the LP's feasible set, so the exact CWC and the exact projection
-/// describe the same S.
+/// fmax/F), w'_j = w_j/F, and o, L and the box. The LP is BuildRobustLp<T> (exact for rationals,
+/// STB-010; T = CGAL::Gmpq is instantiated in stability_exact), so the exact CWC and the exact
+/// projection describe the same S.
 template <class T>
 CwcData<T> CwcDataFromRobustLp(const RobustModel& model) {
   using NT = geometry::NumberTraits<T>;
-  const LpProblem<double> lp = BuildRobustLp(model, RobustLpKind::kSupport);
+  const LpProblem<T> lp = BuildRobustLp<T>(model, RobustLpKind::kSupport);
   const RobustLpLayout layout = LayoutOf(model, RobustLpKind::kSupport);
   const auto& bounded = model.bounded_points();
   auto vec = [](const Vec3& v) { return geometry::Vec3T<T>{NT::FromDouble(v.x()), NT::FromDouble(v.y()), NT::FromDouble(v.z())}; };
@@ -78,21 +78,22 @@ CwcData<T> CwcDataFromRobustLp(const RobustModel& model) {
     for (int g = 0; g < k; ++g) {
       const Eigen::Index col = layout.lambda_begin + i * k + g;  // vertex j = 0
       std::array<T, 6> u;
-      for (int r = 0; r < 6; ++r) u[r] = NT::FromDouble(lp.A(r, col));
+      for (int r = 0; r < 6; ++r) u[r] = lp.A(r, col);
       point.wrenches.push_back(u);
     }
     for (std::size_t b = 0; b < bounded.size(); ++b) {
       if (static_cast<Eigen::Index>(bounded[b]) != i) continue;
       const Eigen::Index slack = layout.slack_begin + static_cast<Eigen::Index>(b);  // vertex j = 0
       point.bounded = true;
-      point.lower = NT::FromDouble(lp.lower[slack]);
-      point.upper_finite = std::isfinite(lp.upper[slack]);
-      if (point.upper_finite) point.upper = NT::FromDouble(lp.upper[slack]);
+      point.lower = lp.lower[slack];
+      point.upper_finite = LpScalarTraits<T>::IsFinite(lp.upper[slack]);
+      if (point.upper_finite) point.upper = lp.upper[slack];
     }
     data.points.push_back(std::move(point));
   }
   for (std::size_t j = 0; j < model.num_vertices(); ++j) {
-    data.required.push_back(vec(Vec3(lp.b.segment<3>(6 * static_cast<Eigen::Index>(j)))));
+    const Eigen::Index row = 6 * static_cast<Eigen::Index>(j);
+    data.required.push_back({lp.b[row], lp.b[row + 1], lp.b[row + 2]});
   }
   data.origin = vec(model.origin());
   data.scale = NT::FromDouble(model.length_scale());

@@ -19,7 +19,15 @@ enum class RobustLpKind {
 };
 
 /// The LP of `kind` on the normalized variables (c', λ', s'); `com` is used by the fixed-c kinds.
-LpProblem<double> BuildRobustLp(const RobustModel& model, RobustLpKind kind, const Vec3& com = Vec3::Zero());
+/// Every entry is computed in Scalar from the model's doubles (STB-010): ρ_i = (r_i − o)/L,
+/// ρ_i × g_ik, w'_j = w_j/F, the bounds (box − o)/L, (com − o)/L, fmin/F, fmax/F. Over rationals the
+/// LP is the model's exactly; over double or long double each entry is that value rounded along
+/// the way (one rounding per operation). Definition in robust_lp_impl.h; double and long double are
+/// instantiated in the stability module, rationals in stability_exact.
+template <class Scalar = double>
+LpProblem<Scalar> BuildRobustLp(const RobustModel& model, RobustLpKind kind, const Vec3& com = Vec3::Zero());
+extern template LpProblem<double> BuildRobustLp<double>(const RobustModel&, RobustLpKind, const Vec3&);
+extern template LpProblem<long double> BuildRobustLp<long double>(const RobustModel&, RobustLpKind, const Vec3&);
 
 /// Column layout of BuildRobustLp (STB-003).
 struct RobustLpLayout {

@@ -42,4 +42,25 @@ inline Scenario BoundedSquare(double h, double f0, const Vec3& box_min, const Ve
   return s;
 }
 
+/// The polyhedron fuzzer's finding of FUZ-002 / STB-011 (input
+/// fuzz/corpus/polyhedron/regression_static_pure_normal_force.bin): G = {0}, mass 11 kg, the box
+/// [−0.5, 0.5]² × [0, 1], k = 3, three point contacts with normal +z: c0 at (5/128, 1/64, 3/128)
+/// and c2 at the origin frictionless, c1 at (0, 15/64, 1/8) with μ = 0.75. P ∩ box is the prism
+/// over the triangle c0 c1 c2: c1 carries a vertical force only through generator weights whose
+/// tangential parts cancel, a combination whose z-moment is exactly 0.
+inline Scenario StaticThreePoints() {
+  Scenario s;
+  s.name = "static_three_points";
+  s.mass = 11.0;
+  s.friction_sides = 3;
+  s.com_box = ComBox(Vec3(-0.5, -0.5, 0.0), Vec3(0.5, 0.5, 1.0));
+  s.acceleration_polytope = AccelerationPolytope({Vec3::Zero()});
+  Stance stance{"three", {}, StanceAction::kInitial, std::nullopt};
+  stance.contacts.push_back(Contact::Point("c0", Vec3(0.0390625, 0.015625, 0.0234375), Mat3::Identity(), 0.0));
+  stance.contacts.push_back(Contact::Point("c1", Vec3(0.0, 0.234375, 0.125), Mat3::Identity(), 0.75));
+  stance.contacts.push_back(Contact::Point("c2", Vec3::Zero(), Mat3::Identity(), 0.0));
+  s.stances = {stance};
+  return s;
+}
+
 }  // namespace polystance::testing
