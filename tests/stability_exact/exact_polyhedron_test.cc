@@ -7,6 +7,7 @@
 
 #include "polystance/geometry/hausdorff.h"
 #include "polystance/stability/robust_polyhedron.h"
+#include "polystance/stability_exact/exact_cwc.h"
 #include "polystance/stability_exact/exact_polyhedron.h"
 #include "polystance/stability_exact/polyhedron_verifier.h"
 #include "polystance/testing/random_stances.h"
@@ -148,7 +149,11 @@ TEST(ExactPolyhedron, EXP_005_ShortCoordinatesKeepTheExactBoundsAtLowerCost) {
 }
 
 // The precision boost (EXP-006) only changes the basis the exact simplex starts from: the exact
-// answers, hence the whole result, are the same rationals; on wall_push it saves exact pivots.
+// support values are the same, so on and off give inner and outer bounds of one S (each inner
+// within the other's outer, exactly). Where the support LPs' optima are unique (ridge) the results
+// are the same rationals; wall_push has ties (S has edges on the box floor that a query direction
+// can be orthogonal to), where the exact simplex proves whichever optimal vertex its basis gives
+// and the two runs go on from different points. On wall_push the boost saves exact pivots.
 TEST(ExactPolyhedron, EXP_006_PrecisionBoostGivesTheSameExactResultWithFewerExactPivots) {
   for (const char* name : {"ridge", "wall_push"}) {
     SCOPED_TRACE(name);
@@ -162,16 +167,20 @@ TEST(ExactPolyhedron, EXP_006_PrecisionBoostGivesTheSameExactResultWithFewerExac
     EXPECT_EQ(a.boost_iterations, 0);
     EXPECT_EQ(a.boost_lp_ms, 0.0);
     EXPECT_GT(b.boost_lp_ms, 0.0);
-    EXPECT_EQ(b.support_queries, a.support_queries);
     EXPECT_EQ(b.certified_queries + b.fallback_queries, b.support_queries);
-    EXPECT_EQ(b.inner.vertices, a.inner.vertices);
-    EXPECT_EQ(b.inner.volume, a.inner.volume);
-    EXPECT_EQ(b.outer.halfspaces, a.outer.halfspaces);
-    EXPECT_EQ(b.outer.volume, a.outer.volume);
-    EXPECT_EQ(b.gap_volume, a.gap_volume);
+    std::string why;
+    EXPECT_TRUE(ExactlyWithin(a.inner, b.outer, &why)) << why;
+    EXPECT_TRUE(ExactlyWithin(b.inner, a.outer, &why)) << why;
     EXPECT_LE(b.exact_iterations, a.exact_iterations);
-    EXPECT_GE(b.certified_queries, a.certified_queries);
-    if (std::string(name) == "wall_push") {
+    if (std::string(name) == "ridge") {
+      EXPECT_EQ(b.support_queries, a.support_queries);
+      EXPECT_EQ(b.inner.vertices, a.inner.vertices);
+      EXPECT_EQ(b.inner.volume, a.inner.volume);
+      EXPECT_EQ(b.outer.halfspaces, a.outer.halfspaces);
+      EXPECT_EQ(b.outer.volume, a.outer.volume);
+      EXPECT_EQ(b.gap_volume, a.gap_volume);
+      EXPECT_GE(b.certified_queries, a.certified_queries);
+    } else {
       // Measured behaviour (counts, not time): the double bases need exact pivots here.
       EXPECT_GT(a.fallback_queries, 0);
       EXPECT_LT(b.exact_iterations, a.exact_iterations);

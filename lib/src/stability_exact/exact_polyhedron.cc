@@ -51,10 +51,11 @@ class ExactSupportOracle {
     exact_.Load(BuildRobustLp<Q>(m, RobustLpKind::kSupport));  // exact data (STB-011)
     objective_ = QSimplex::Vector::Zero(exact_.problem().cols());
     if (options.precision_boost && options.support_path == ExactSupportPath::kCertified) {
-      // EXP-006: the floating support LP's data widened (exact in long double), objective set per
-      // query; when the capped solve ends without a verdict the double basis is kept.
+      // EXP-006: the support LP built in long double (STB-011: closer to the exact data than the
+      // double LP widened), objective set per query; when the capped solve ends without a verdict
+      // the double basis is kept.
       boost_.set_options(PrecisionBoostOptions());
-      boost_.Load(CastLpProblem<long double>(floating_.support_problem()));
+      boost_.Load(BuildRobustLp<long double>(m, RobustLpKind::kSupport));
       boost_objective_ = LSimplex::Vector::Zero(boost_.problem().cols());
     }
   }
