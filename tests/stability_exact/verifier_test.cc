@@ -254,6 +254,25 @@ TEST(Verifier, VER_008_EXP_003_STB_011_DegenerateClaimOnAOnePointSetIsCertifiedR
   }
 }
 
+// Regression (VER-009's sweep, random set 454, prisms; 2026-12-20): ExactLp's floating twin,
+// warm-started from the previous halfspace's basis, stalled at its iteration cap on outer
+// halfspace 28, and so did its cold retry with the textbook ratio test; the exact simplex then
+// started from that basis and pivoted for more than 20 minutes. A cold retry with the same
+// options comes first now (LPX-011): the verification takes seconds. The exact iteration cap
+// makes the old behaviour fail here (exact_solve_failed) instead of hanging the test.
+TEST(Verifier, VER_009_LPX_011_StalledWarmFloatingTwinIsRetriedColdRegression) {
+  const Scenario s = testing::RandomStanceScenarios(20261215, 455)[454];
+  RobustPolyhedronOptions o;
+  o.method = PolyhedronMethod::kPrisms;
+  const RobustPolyhedron r = ComputeRobustPolyhedron(s, 0, o);
+  ASSERT_EQ(r.status(), ProjectionStatus::kOk) << r.projection.message;
+  VerifierOptions capped;
+  capped.exact.max_iterations = 2000;
+  const PolyhedronVerification v = VerifyRobustPolyhedron(s, 0, r, capped);
+  EXPECT_TRUE(v.certified) << v.BriefReport();
+  EXPECT_EQ(v.exact_lps, v.checked_vertices + v.checked_halfspaces - v.box_implied_halfspaces);
+}
+
 // Regression (VER-009's 1,000-set sweep, random set 990, projection): a warm support LP stopped
 // tolerance-optimal at τ = 1e−9 with an outer offset 4.6e−10 m below the exact support, more than
 // the certification margin raised it; the support LPs now run at τ = 1e−12 (VER-007).

@@ -399,8 +399,14 @@ ExactLpResult ExactLp::Solve() {
   }
   Simplex<double>::Summary& fs = d.floating_summary;
   LpStatus fstatus = d.floating.Solve(&fs);
-  if (fstatus != LpStatus::kOptimal && fstatus != LpStatus::kInfeasible) {
-    // A stalled or failed warm solve: once more cold, with the textbook ratio test (cf. RPH-005).
+  auto failed = [](LpStatus st) { return st != LpStatus::kOptimal && st != LpStatus::kInfeasible; };
+  if (failed(fstatus)) {
+    // A stalled or failed warm solve (LPX-011): once more cold with the same options — the warm
+    // basis is the usual trouble — then cold with the textbook ratio test (cf. RPH-005).
+    d.floating.ResetBasis();
+    fstatus = d.floating.Solve(&fs);
+  }
+  if (failed(fstatus)) {
     Simplex<double>::Options textbook = d.floating_options;
     textbook.harris_ratio_test = false;
     d.floating.set_options(textbook);
