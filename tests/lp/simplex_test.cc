@@ -187,6 +187,34 @@ TEST(Simplex, LP_002_NoRowsAndFixedVariables) {
   EXPECT_NEAR(s.objective, -1.0 + 8.0, 1e-12);
 }
 
+// LP-018: a solve that ends is returned as it is; with a cap nothing meets, the textbook and the
+// own-options cold restarts both run, every iteration is counted and the options come back
+// unchanged. (The restarts rescuing real stalls: RPH-005's and VER-009's set-454 regressions.)
+TEST(Simplex, LP_018_SolveWithRestartsRunsTheColdRestartsAfterAStall) {
+  const Lp p = Beale();
+  Solver direct;
+  direct.Load(p);
+  Solver::Summary once, s;
+  ASSERT_EQ(direct.Solve(&once), LpStatus::kOptimal);
+  Solver restarted;
+  restarted.Load(p);
+  ASSERT_EQ(SolveWithRestarts(restarted, &s), LpStatus::kOptimal) << s.FullReport();
+  ExpectOptimalEvidence(p, s);
+  EXPECT_EQ(s.iterations, once.iterations);  // no restart
+
+  for (bool harris : {true, false}) {
+    Solver::Options tiny;
+    tiny.max_iterations = 1;
+    tiny.harris_ratio_test = harris;
+    Solver capped(tiny);
+    capped.Load(p);
+    EXPECT_EQ(SolveWithRestarts(capped, &s), LpStatus::kIterationLimit);
+    EXPECT_EQ(s.iterations, harris ? 3 : 2);  // first, textbook (with Harris only), own options
+    EXPECT_EQ(capped.options().harris_ratio_test, harris);
+    EXPECT_EQ(capped.options().max_iterations, 1);
+  }
+}
+
 TEST(Simplex, LP_005_BealeCyclesWithoutAntiCyclingAndSolvesWithIt) {
   const Lp p = Beale();
   Solver::Options naive;

@@ -257,10 +257,10 @@ TEST(Verifier, VER_008_EXP_003_STB_011_DegenerateClaimOnAOnePointSetIsCertifiedR
 // Regression (VER-009's sweep, random set 454, prisms; 2026-12-20): ExactLp's floating twin,
 // warm-started from the previous halfspace's basis, stalled at its iteration cap on outer
 // halfspace 28, and so did its cold retry with the textbook ratio test; the exact simplex then
-// started from that basis and pivoted for more than 20 minutes. A cold retry with the same
-// options comes first now (LPX-011): the verification takes seconds. The exact iteration cap
+// started from that basis and pivoted for more than 20 minutes. A cold retry with the
+// solver's own options follows the textbook one now (LP-018): the verification takes seconds. The exact iteration cap
 // makes the old behaviour fail here (exact_solve_failed) instead of hanging the test.
-TEST(Verifier, VER_009_LPX_011_StalledWarmFloatingTwinIsRetriedColdRegression) {
+TEST(Verifier, VER_009_LPX_011_LP_018_StalledWarmFloatingTwinIsRetriedColdRegression) {
   const Scenario s = testing::RandomStanceScenarios(20261215, 455)[454];
   RobustPolyhedronOptions o;
   o.method = PolyhedronMethod::kPrisms;

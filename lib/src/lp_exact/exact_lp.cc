@@ -398,22 +398,8 @@ ExactLpResult ExactLp::Solve() {
     return r;
   }
   Simplex<double>::Summary& fs = d.floating_summary;
-  LpStatus fstatus = d.floating.Solve(&fs);
-  auto failed = [](LpStatus st) { return st != LpStatus::kOptimal && st != LpStatus::kInfeasible; };
-  if (failed(fstatus)) {
-    // A stalled or failed warm solve (LPX-011): once more cold with the same options — the warm
-    // basis is the usual trouble — then cold with the textbook ratio test (cf. RPH-005).
-    d.floating.ResetBasis();
-    fstatus = d.floating.Solve(&fs);
-  }
-  if (failed(fstatus)) {
-    Simplex<double>::Options textbook = d.floating_options;
-    textbook.harris_ratio_test = false;
-    d.floating.set_options(textbook);
-    d.floating.ResetBasis();
-    fstatus = d.floating.Solve(&fs);
-    d.floating.set_options(d.floating_options);
-  }
+  // A stalled or failed warm solve is retried cold (LP-018).
+  const LpStatus fstatus = SolveWithRestarts(d.floating, &fs);
   const LpProblem<Q>& qp = d.exact.problem();
   if (fstatus == LpStatus::kInfeasible) {
     RationalVector y(fs.farkas.size());

@@ -10,26 +10,6 @@
 namespace polystance {
 namespace {
 
-// Solves; when the solve hits the iteration cap with Harris' ratio test, re-solves once from a
-// cold start with the textbook ratio test. Long degenerate stalls of the composite phase 1 were
-// seen on random contact sets (regression RPH-005): Harris' choice among near-ties defeats Bland's
-// smallest-index rule there, the textbook test ends in a few hundred pivots. `iterations` in the
-// summary counts both solves.
-LpStatus SolveWithStallFallback(Simplex<double>& lp, const Simplex<double>::Options& options,
-                                Simplex<double>::Summary* summary) {
-  LpStatus status = lp.Solve(summary);
-  if (status != LpStatus::kIterationLimit || !options.harris_ratio_test) return status;
-  const int stalled = summary->iterations;
-  Simplex<double>::Options textbook = options;
-  textbook.harris_ratio_test = false;
-  lp.set_options(textbook);
-  lp.ResetBasis();
-  status = lp.Solve(summary);
-  lp.set_options(options);
-  summary->iterations += stalled;
-  return status;
-}
-
 void CheckVector(const Vec3& v, const char* name) {
   if (!v.allFinite()) throw std::invalid_argument(std::string(name) + ": must be a finite 3-vector");
 }
@@ -67,7 +47,7 @@ SupportResult RobustLp::Support(const Vec3& direction) {
   objective_.head<3>() = -direction / direction.cwiseAbs().maxCoeff();
   support_.SetObjective(objective_);
   SupportResult out;
-  out.status = SolveWithStallFallback(support_, options_, &support_summary_);
+  out.status = SolveWithRestarts(support_, &support_summary_);
   out.iterations = support_summary_.iterations;
   out.warm_start = support_summary_.warm_start;
   if (out.status == LpStatus::kOptimal) {
@@ -89,7 +69,7 @@ RobustnessResult RobustLp::Check(const Vec3& com, bool with_margin) {
   } else {
     for (int a = 0; a < 3; ++a) membership_.SetVariableBounds(a, scaled[a], scaled[a]);
   }
-  out.lp_status = SolveWithStallFallback(membership_, options_, &membership_summary_);
+  out.lp_status = SolveWithRestarts(membership_, &membership_summary_);
   out.iterations = membership_summary_.iterations;
   const RobustLpLayout layout = LayoutOf(model_, RobustLpKind::kMembership);
   const std::size_t v = model_.num_vertices(), p = model_.num_points();
@@ -139,7 +119,7 @@ RobustnessResult RobustLp::Check(const Vec3& com, bool with_margin) {
     } else {
       for (int a = 0; a < 3; ++a) margin_.SetVariableBounds(a, scaled[a], scaled[a]);
     }
-    out.margin_status = SolveWithStallFallback(margin_, options_, &margin_summary_);
+    out.margin_status = SolveWithRestarts(margin_, &margin_summary_);
     out.iterations += margin_summary_.iterations;
     const Eigen::Index t = LayoutOf(model_, RobustLpKind::kMargin).margin_column;
     if (out.margin_status == LpStatus::kOptimal) {

@@ -214,6 +214,38 @@ class Simplex {
   double max_residual_ = 0.0;
 };
 
+/// Solve with cold restarts (LP-018): when the solve ends at the iteration cap or in a numerical
+/// failure, re-solve cold with the textbook ratio test (if Harris' was on), and if that fails too,
+/// cold with the solver's own options. Both stalls were seen: Harris' test stalling a degenerate
+/// phase 1 where the textbook one ends (RPH-005), and a warm basis stalling both tests where a cold
+/// Harris solve ends (VER-009's random set 454). The options are restored; `iterations` in the
+/// summary counts every solve.
+template <class Scalar>
+LpStatus SolveWithRestarts(Simplex<Scalar>& lp, typename Simplex<Scalar>::Summary* summary) {
+  auto failed = [](LpStatus st) { return st == LpStatus::kIterationLimit || st == LpStatus::kNumericalFailure; };
+  LpStatus status = lp.Solve(summary);
+  if (!failed(status)) return status;
+  int spent = summary->iterations;
+  const typename Simplex<Scalar>::Options options = lp.options();
+  if (options.harris_ratio_test) {
+    typename Simplex<Scalar>::Options textbook = options;
+    textbook.harris_ratio_test = false;
+    lp.set_options(textbook);
+    lp.ResetBasis();
+    status = lp.Solve(summary);
+    lp.set_options(options);
+    spent += summary->iterations;
+    if (!failed(status)) {
+      summary->iterations = spent;
+      return status;
+    }
+  }
+  lp.ResetBasis();
+  status = lp.Solve(summary);
+  summary->iterations += spent;
+  return status;
+}
+
 extern template class Simplex<double>;
 extern template class Simplex<long double>;  // lib/src/lp/simplex_long_double.cc (LP-016)
 
