@@ -28,7 +28,6 @@ using QSimplex = Simplex<Q>;
 using LSimplex = Simplex<long double>;
 using Clock = std::chrono::steady_clock;
 using internal::RationalString;
-using internal::ToRational;
 
 double MillisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();

@@ -1,4 +1,4 @@
-// The rational instantiation of BuildRobustLp (STB-010): the one translation unit that builds the
+// The rational instantiation of BuildRobustLp (STB-011): the one translation unit that builds the
 // robust LP over CGAL::Gmpq.
 #include "stability_exact/exact_robust_lp.h"
 

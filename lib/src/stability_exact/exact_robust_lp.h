@@ -1,5 +1,5 @@
 #pragma once
-/// \file The robust LP with exact data (spec/stability.md STB-010): BuildRobustLp over rationals,
+/// \file The robust LP with exact data (spec/stability.md STB-011): BuildRobustLp over rationals,
 /// with its double and long double twins, for ExactLp (the verifier) and the exact support oracle.
 /// Private to stability_exact: it needs CGAL::Gmpq.
 

@@ -61,7 +61,7 @@ struct CwcCoreResult {
 /// The wrench data of the stance's robust LP (STB-003) as T: per point the generator columns
 /// (g_ik, ρ_i × g_ik) of vertex 0 (the same for every vertex), the bounds of Σ_k λ'_ik (fmin/F,
 /// fmax/F), w'_j = w_j/F, and o, L and the box. The LP is BuildRobustLp<T> (exact for rationals,
-/// STB-010; T = CGAL::Gmpq is instantiated in stability_exact), so the exact CWC and the exact
+/// STB-011; T = CGAL::Gmpq is instantiated in stability_exact), so the exact CWC and the exact
 /// projection describe the same S.
 template <class T>
 CwcData<T> CwcDataFromRobustLp(const RobustModel& model) {

@@ -19,7 +19,7 @@ enum class RobustLpKind {
 };
 
 /// The LP of `kind` on the normalized variables (c', λ', s'); `com` is used by the fixed-c kinds.
-/// Every entry is computed in Scalar from the model's doubles (STB-010): ρ_i = (r_i − o)/L,
+/// Every entry is computed in Scalar from the model's doubles (STB-011): ρ_i = (r_i − o)/L,
 /// ρ_i × g_ik, w'_j = w_j/F, the bounds (box − o)/L, (com − o)/L, fmin/F, fmax/F. Over rationals the
 /// LP is the model's exactly; over double or long double each entry is that value rounded along
 /// the way (one rounding per operation). Definition in robust_lp_impl.h; double and long double are

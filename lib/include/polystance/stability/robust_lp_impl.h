@@ -1,5 +1,5 @@
 #pragma once
-/// \file The definition of BuildRobustLp<Scalar> (STB-003, STB-010). Included by the translation
+/// \file The definition of BuildRobustLp<Scalar> (STB-003, STB-011). Included by the translation
 /// units that instantiate it: robust_lp.cc (double, long double) and the exact module (rationals).
 
 #include <array>
