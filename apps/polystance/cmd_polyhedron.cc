@@ -110,6 +110,7 @@ nlohmann::json ExactJson(const ExactPolyhedron& r, const PolyhedronOptions& o) {
                      {"certified_queries", r.certified_queries},
                      {"fallback_queries", r.fallback_queries},
                      {"exact_iterations", r.exact_iterations},
+                     {"boost_queries", r.boost_queries},
                      {"boost_iterations", r.boost_iterations},
                      {"float_lp_ms", r.float_lp_ms},
                      {"boost_lp_ms", r.boost_lp_ms},

@@ -188,6 +188,27 @@ TEST(ExactPolyhedron, EXP_006_PrecisionBoostGivesTheSameExactResultWithFewerExac
   }
 }
 
+TEST(ExactPolyhedron, EXP_007_ADoubleBasisIsTriedExactlyBeforeTheBoost) {
+  // wall_push at ε = 1e−2: most double bases are exactly optimal, so most queries skip the long
+  // double solve; the exact result bounds the same S as the run without the boost.
+  const Scenario s = Sample("wall_push");
+  ExactPolyhedronOptions off = Options(1e-2, ExactLoop::kFloatingCertified);
+  off.precision_boost = false;
+  const ExactPolyhedron a = ComputeExactPolyhedron(s, 0, off);
+  const ExactPolyhedron b = ComputeExactPolyhedron(s, 0, Options(1e-2, ExactLoop::kFloatingCertified));
+  ASSERT_EQ(a.status, ProjectionStatus::kOk) << a.message;
+  ASSERT_EQ(b.status, ProjectionStatus::kOk) << b.message;
+  EXPECT_EQ(a.boost_queries, 0);
+  EXPECT_GT(b.boost_queries, 0);
+  // Only the queries the attempt did not settle went through the boost (all do without EXP-007).
+  EXPECT_LT(2 * b.boost_queries, b.support_queries);
+  EXPECT_GE(b.certified_queries, a.certified_queries);
+  EXPECT_EQ(b.certified_queries + b.fallback_queries, b.support_queries);
+  std::string why;
+  EXPECT_TRUE(ExactlyWithin(a.inner, b.outer, &why)) << why;
+  EXPECT_TRUE(ExactlyWithin(b.inner, a.outer, &why)) << why;
+}
+
 TEST(ExactPolyhedron, EXP_004_OutcomesAndInputs) {
   {  // a box that excludes every robust point: empty, from an exact infeasibility.
     const Scenario s = FlatSquare(0.1, 10.0, 0.5, Vec3(0.5, 0.5, 0.2), Vec3(1, 1, 1.2));

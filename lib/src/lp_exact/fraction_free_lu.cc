@@ -1,363 +1,659 @@
-// Fraction-free Bareiss factorization and solves of an exact basis (LPX-013); see the header.
+// Fraction-free Bareiss factorization and solves of an exact basis, block by block (LPX-013,
+// LPX-016); see the header for the algebra.
 
 #include "lp_exact/fraction_free_lu.h"
 
-#include <utility>
+#include <algorithm>
+#include <limits>
+#include <numeric>
 
 namespace polystance {
 namespace internal {
 
 namespace {
 
-void InitAll(std::vector<__mpz_struct>* v, std::size_t n) {
-  v->resize(n);
-  for (auto& z : *v) mpz_init(&z);
-}
-void ClearAll(std::vector<__mpz_struct>* v) {
-  for (auto& z : *v) mpz_clear(&z);
-  v->clear();
-}
+std::size_t Sz(Eigen::Index i) { return static_cast<std::size_t>(i); }
 
 }  // namespace
 
-FractionFreeLu::~FractionFreeLu() {
-  Clear();
-  ClearAll(&column_value_);
-  ClearAll(&column_scale_);
-}
-
-FractionFreeLu::FractionFreeLu(const FractionFreeLu& other) { *this = other; }
-
-// A copy holds the same factors, dual image and columns (a Simplex copied with a valid
-// factorization solves with it).
-FractionFreeLu& FractionFreeLu::operator=(const FractionFreeLu& other) {
-  if (this == &other) return *this;
-  Clear();
-  if (other.init_) {
-    Reserve(other.m_);
-    auto copy = [](std::vector<__mpz_struct>* to, const std::vector<__mpz_struct>& from) {
-      for (std::size_t i = 0; i < from.size(); ++i) mpz_set(&(*to)[i], &from[i]);
-    };
-    copy(&a_, other.a_);
-    copy(&pivot_, other.pivot_);
-    copy(&scale_, other.scale_);
-    copy(&y_, other.y_);
-    perm_ = other.perm_;
-    level_ = other.level_;
-    mpz_set(y_denominator_, other.y_denominator_);
-  }
-  CopyColumns(other);
-  return *this;
-}
-
-FractionFreeLu::FractionFreeLu(FractionFreeLu&& other) noexcept { *this = std::move(other); }
-
-FractionFreeLu& FractionFreeLu::operator=(FractionFreeLu&& other) noexcept {
-  if (this == &other) return *this;
-  // Ownership of every integer moves with the vectors and the swapped scalars.
-  std::swap(m_, other.m_);
-  a_.swap(other.a_);
-  pivot_.swap(other.pivot_);
-  scale_.swap(other.scale_);
-  u_.swap(other.u_);
-  z_.swap(other.z_);
-  y_.swap(other.y_);
-  column_value_.swap(other.column_value_);
-  column_scale_.swap(other.column_scale_);
-  column_start_.swap(other.column_start_);
-  column_row_.swap(other.column_row_);
-  perm_.swap(other.perm_);
-  level_.swap(other.level_);
-  std::swap(delta_[0], other.delta_[0]);
-  std::swap(t_[0], other.t_[0]);
-  std::swap(det_delta_[0], other.det_delta_[0]);
-  std::swap(y_denominator_[0], other.y_denominator_[0]);
-  std::swap(scaled_[0], other.scaled_[0]);
-  std::swap(out_[0], other.out_[0]);
-  std::swap(init_, other.init_);
-  return *this;
-}
-
-void FractionFreeLu::Clear() {
-  ClearAll(&a_);
-  ClearAll(&pivot_);
-  ClearAll(&scale_);
-  ClearAll(&u_);
-  ClearAll(&z_);
-  ClearAll(&y_);
-  if (init_) {
-    mpz_clear(y_denominator_);
-    mpz_clear(scaled_);
-    mpz_clear(delta_);
-    mpz_clear(t_);
-    mpz_clear(det_delta_);
-    mpq_clear(out_);
-    init_ = false;
-  }
-  m_ = 0;
-}
-
 void FractionFreeLu::Reserve(Index m) {
-  if (m == m_ && init_) return;
-  Clear();
+  if (m == m_ && !piv_.empty()) return;
   m_ = m;
-  const auto n = static_cast<std::size_t>(m);
-  InitAll(&a_, n * n);
-  InitAll(&pivot_, n + 1);
-  InitAll(&scale_, n);
-  InitAll(&u_, n);
-  InitAll(&z_, n);
-  InitAll(&y_, n);
-  perm_.assign(n, 0);
-  level_.assign(n, 0);
-  mpz_init(delta_);
-  mpz_init(t_);
-  mpz_init(det_delta_);
-  mpz_init(y_denominator_);
-  mpz_init(scaled_);
-  mpq_init(out_);
-  init_ = true;
+  const std::size_t n = Sz(m), n1 = n + 1;
+  a_.resize(n * n);
+  original_.resize(n * n);
+  for (auto* v : {&piv_, &scale_, &u_, &z_, &g_, &w_, &y_, &y_den_, &sums_}) v->resize(n1);
+  pattern_start_.assign(n1, 0);
+  pattern_row_.assign(n * n, 0);
+  for (auto* v : {&count_, &order_, &parent_, &size_, &root_block_, &col_block_, &step_of_row_, &cursor_, &ecol_,
+                  &prow_, &level_, &glevel_, &block_of_row_, &touched_})
+    v->assign(n1, 0);
+  for (auto* v : {&chain_step_begin_, &chain_step_end_, &chain_row_begin_, &chain_row_end_}) v->assign(n1 + 1, 0);
+  rows_.assign(2 * n1, 0);
+  mark_.assign(n1, 0);
+  y_block_nonzero_.assign(n1, 0);
 }
 
-void FractionFreeLu::Lift(mpz_ptr x, Index from, Index to) {
+mpz_srcptr FractionFreeLu::Divisor(Index level, Index begin) const {
+  return level == begin ? nullptr : piv_[Sz(level - 1)].get();
+}
+
+void FractionFreeLu::Lift(mpz_ptr x, Index from, Index to, Index begin) {
   if (from == to || mpz_sgn(x) == 0) return;
-  mpz_mul(x, x, &pivot_[static_cast<std::size_t>(to)]);
-  mpz_divexact(x, x, &pivot_[static_cast<std::size_t>(from)]);
+  mpz_mul(x, x, piv_[Sz(to - 1)].get());  // to > from ≥ begin
+  if (from != begin) mpz_divexact(x, x, piv_[Sz(from - 1)].get());
+}
+
+void FractionFreeLu::Eliminate(mpz_ptr x, mpz_srcptr l, mpz_srcptr source, mpz_srcptr pivot, mpz_srcptr divisor) {
+  mpz_mul(t_.get(), l, source);
+  mpz_mul(x, x, pivot);
+  mpz_sub(x, x, t_.get());
+  if (divisor) mpz_divexact(x, x, divisor);
+}
+
+// The border: the k densest columns, k ∈ [0, min(8, m/4)] minimizing the elimination cost model
+// Σ_j r_j²(r_j + k) + k³ over the components j of the other columns (union-find on rows, columns
+// added from the sparsest, so the components of every k come out of one pass).
+FractionFreeLu::Index FractionFreeLu::FindBlocks(const QMatrix& b) {
+  const Index m = m_;
+  Index nnz = 0;
+  for (Index k = 0; k < m; ++k) {
+    pattern_start_[Sz(k)] = nnz;
+    for (Index i = 0; i < m; ++i)
+      if (mpq_sgn(b(i, k).mpq()) != 0) pattern_row_[Sz(nnz++)] = i;
+    count_[Sz(k)] = nnz - pattern_start_[Sz(k)];
+  }
+  pattern_start_[Sz(m)] = nnz;
+  for (Index k = 0; k < m; ++k)
+    if (count_[Sz(k)] == 0) return k;  // a zero column: dependent before any pivot
+  for (Index k = 0; k < m; ++k) order_[Sz(k)] = k;
+  std::sort(order_.begin(), order_.begin() + m, [&](Index x, Index y) {
+    return count_[Sz(x)] > count_[Sz(y)] || (count_[Sz(x)] == count_[Sz(y)] && x < y);
+  });
+  auto find = [&](Index i) {
+    while (parent_[Sz(i)] != i) {
+      parent_[Sz(i)] = parent_[Sz(parent_[Sz(i)])];
+      i = parent_[Sz(i)];
+    }
+    return i;
+  };
+  auto unite = [&](Index position) {
+    const Index first = pattern_start_[Sz(position)], last = pattern_start_[Sz(position) + 1];
+    if (first == last) return;
+    const Index root = find(pattern_row_[Sz(first)]);
+    for (Index p = first + 1; p < last; ++p) {
+      const Index r = find(pattern_row_[Sz(p)]);
+      if (r != root) parent_[Sz(r)] = root;
+    }
+  };
+  auto reset = [&] {
+    for (Index i = 0; i < m; ++i) parent_[Sz(i)] = i;
+  };
+  const Index max_border = m >= 8 ? std::min<Index>(8, m / 4) : 0;
+  Index border = 0;
+  double best = std::numeric_limits<double>::infinity();
+  reset();
+  for (Index idx = m - 1; idx >= 0; --idx) {
+    unite(order_[Sz(idx)]);
+    if (idx > max_border) continue;
+    // Columns order_[idx…m) joined: the border would be order_[0…idx).
+    for (Index i = 0; i < m; ++i) size_[Sz(i)] = 0;
+    for (Index i = 0; i < m; ++i) ++size_[Sz(find(i))];
+    const double k = static_cast<double>(idx);
+    double cost = k * k * k;
+    for (Index i = 0; i < m; ++i)
+      if (size_[Sz(i)] > 0) {
+        const double r = static_cast<double>(size_[Sz(i)]);
+        cost += r * r * (r + k);
+      }
+    if (cost <= best) {  // ties: the smaller border (visited later)
+      best = cost;
+      border = idx;
+    }
+  }
+  reset();
+  for (Index idx = border; idx < m; ++idx) unite(order_[Sz(idx)]);
+  for (Index k = 0; k < m; ++k) col_block_[Sz(k)] = -1;
+  for (Index i = 0; i < m; ++i) root_block_[Sz(i)] = -1;
+  // Blocks numbered by their first column (the basis's sparsity order), then the rows no column
+  // outside the border reaches, one block each (they have no columns: all their rows are Schur rows).
+  Index blocks = 0;
+  for (Index k = 0; k < m; ++k) {
+    if (std::find(order_.begin(), order_.begin() + border, k) != order_.begin() + border) continue;
+    const Index root = find(pattern_row_[Sz(pattern_start_[Sz(k)])]);
+    if (root_block_[Sz(root)] < 0) root_block_[Sz(root)] = blocks++;
+    col_block_[Sz(k)] = root_block_[Sz(root)];
+  }
+  for (Index i = 0; i < m; ++i) {
+    const Index root = find(i);
+    if (root_block_[Sz(root)] < 0) root_block_[Sz(root)] = blocks++;
+    block_of_row_[Sz(i)] = root_block_[Sz(root)];
+  }
+  num_blocks_ = blocks;
+  border_ = border;
+  // Chains 0…blocks−1: the blocks' steps and rows, in block order; chain `blocks`: the border.
+  for (Index j = 0; j <= blocks; ++j) size_[Sz(j)] = cursor_[Sz(j)] = 0;  // columns, rows per block
+  for (Index k = 0; k < m; ++k)
+    if (col_block_[Sz(k)] >= 0) ++size_[Sz(col_block_[Sz(k)])];
+  for (Index i = 0; i < m; ++i) ++cursor_[Sz(block_of_row_[Sz(i)])];
+  Index step = 0, row = 0;
+  for (Index j = 0; j < blocks; ++j) {
+    chain_step_begin_[Sz(j)] = step;
+    chain_step_end_[Sz(j)] = step += size_[Sz(j)];
+    chain_row_begin_[Sz(j)] = row;
+    chain_row_end_[Sz(j)] = row += cursor_[Sz(j)];
+  }
+  chain_step_begin_[Sz(blocks)] = m - border;
+  chain_step_end_[Sz(blocks)] = m;
+  chain_row_begin_[Sz(blocks)] = chain_row_end_[Sz(blocks)] = m;  // filled as the blocks end
+  for (Index j = 0; j < blocks; ++j) {
+    size_[Sz(j)] = chain_step_begin_[Sz(j)];
+    cursor_[Sz(j)] = chain_row_begin_[Sz(j)];
+  }
+  Index next_border = m - border;
+  for (Index k = 0; k < m; ++k) {
+    const Index j = col_block_[Sz(k)];
+    ecol_[Sz(j >= 0 ? size_[Sz(j)]++ : next_border++)] = k;
+  }
+  for (Index i = 0; i < m; ++i) rows_[Sz(cursor_[Sz(block_of_row_[Sz(i)])]++)] = i;
+  return -1;
 }
 
 FractionFreeLu::Index FractionFreeLu::Factorize(const QMatrix& b) {
   Reserve(b.rows());
   const Index m = m_;
-  // M = B S: column k times the lcm of its denominators.
-  for (Index k = 0; k < m; ++k) {
-    mpz_ptr s = &scale_[static_cast<std::size_t>(k)];
-    mpz_set_ui(s, 1);
-    for (Index i = 0; i < m; ++i)
-      if (mpq_sgn(b(i, k).mpq()) != 0) mpz_lcm(s, s, mpq_denref(b(i, k).mpq()));
-    for (Index i = 0; i < m; ++i) {
+  pivots_ = 0;
+  num_blocks_ = border_ = 0;
+  for (Index i = 0; i < m; ++i) prow_[Sz(i)] = i;
+  if (m == 0) return -1;
+  if (const Index zero = FindBlocks(b); zero >= 0) return zero;  // no pivot taken
+  // M = B S by elimination column: column s is b's column ecol_[s] times the lcm of its
+  // denominators; original_ keeps M's nonzeros (for the transposed solve).
+  for (Index s = 0; s < m; ++s) {
+    const Index k = ecol_[Sz(s)];
+    mpz_ptr scale = scale_[Sz(s)].get();
+    mpz_set_ui(scale, 1);
+    for (Index i = 0; i < m; ++i) mpz_set_ui(A(i, s), 0);
+    const Index first = pattern_start_[Sz(k)], last = pattern_start_[Sz(k) + 1];
+    for (Index p = first; p < last; ++p) mpz_lcm(scale, scale, mpq_denref(b(pattern_row_[Sz(p)], k).mpq()));
+    for (Index p = first; p < last; ++p) {
+      const Index i = pattern_row_[Sz(p)];
       const mpq_t& q = b(i, k).mpq();
-      if (mpq_sgn(q) == 0) {
-        mpz_set_ui(A(i, k), 0);
-        continue;
-      }
-      mpz_divexact(A(i, k), s, mpq_denref(q));
-      mpz_mul(A(i, k), A(i, k), mpq_numref(q));
+      mpz_divexact(A(i, s), scale, mpq_denref(q));
+      mpz_mul(A(i, s), A(i, s), mpq_numref(q));
+      mpz_set(original_[Sz(p)].get(), A(i, s));
     }
   }
-  for (Index i = 0; i < m; ++i) {
-    perm_[static_cast<std::size_t>(i)] = i;
-    level_[static_cast<std::size_t>(i)] = 0;
-  }
-  mpz_set_ui(&pivot_[0], 1);
-  for (Index k = 0; k < m; ++k) {
-    // Markowitz: the nonzero of column k whose row has the fewest nonzeros left (least fill).
-    Index p = -1, fewest = m + 1;
-    for (Index i = k; i < m; ++i) {
-      if (mpz_sgn(A(i, k)) == 0) continue;
-      Index count = 0;
-      for (Index c = k + 1; c < m && count < fewest; ++c) count += mpz_sgn(A(i, c)) != 0 ? 1 : 0;
-      if (count < fewest) {
-        fewest = count;
-        p = i;
-      }
+  const Index blocks = num_blocks_;
+  for (Index j = 0; j < blocks; ++j)
+    for (Index q = chain_row_begin_[Sz(j)]; q < chain_row_end_[Sz(j)]; ++q)
+      level_[Sz(rows_[Sz(q)])] = chain_step_begin_[Sz(j)];
+  Index dependent = -1;
+  for (Index c = 0; c <= blocks; ++c) {
+    if (c == blocks) {
+      for (Index q = m; q < chain_row_end_[Sz(blocks)]; ++q) level_[Sz(rows_[Sz(q)])] = m - border_;
     }
-    if (p < 0) return k;  // column k depends on columns 0 … k−1
-    if (p != k) {
-      for (Index c = 0; c < m; ++c) mpz_swap(A(k, c), A(p, c));
-      std::swap(perm_[static_cast<std::size_t>(k)], perm_[static_cast<std::size_t>(p)]);
-      std::swap(level_[static_cast<std::size_t>(k)], level_[static_cast<std::size_t>(p)]);
-    }
-    // The pivot row at level k (its U row), then every row with a nonzero in column k eliminated
-    // to level k + 1: M_ij ← (p_{k+1} M_ij − M_ik M_kj)/p_k; M_ik (level k) stays as L_ik.
-    for (Index c = k; c < m; ++c) Lift(A(k, c), level_[static_cast<std::size_t>(k)], k);
-    level_[static_cast<std::size_t>(k)] = k;
-    mpz_set(&pivot_[static_cast<std::size_t>(k + 1)], A(k, k));
-    mpz_srcptr next = &pivot_[static_cast<std::size_t>(k + 1)];
-    mpz_srcptr prev = &pivot_[static_cast<std::size_t>(k)];
-    for (Index i = k + 1; i < m; ++i) {
-      if (mpz_sgn(A(i, k)) == 0) continue;
-      const Index from = level_[static_cast<std::size_t>(i)];
-      for (Index c = k; c < m; ++c) Lift(A(i, c), from, k);
-      mpz_srcptr lik = A(i, k);
-      for (Index c = k + 1; c < m; ++c) {
-        mpz_ptr x = A(i, c);
-        mpz_srcptr ukc = A(k, c);
-        if (mpz_sgn(ukc) == 0) {
-          if (mpz_sgn(x) == 0) continue;
-          mpz_mul(x, x, next);
-        } else {
-          mpz_mul(t_, lik, ukc);
-          mpz_mul(x, x, next);
-          mpz_sub(x, x, t_);
-        }
-        mpz_divexact(x, x, prev);
-      }
-      level_[static_cast<std::size_t>(i)] = k + 1;
+    if (!EliminateChain(c, &dependent)) return Dependent(c, dependent);
+    if (c < blocks) {
+      // The block's rows without a pivot join the border's elimination.
+      const Index pivots = chain_step_end_[Sz(c)] - chain_step_begin_[Sz(c)];
+      for (Index q = chain_row_begin_[Sz(c)] + pivots; q < chain_row_end_[Sz(c)]; ++q)
+        rows_[Sz(chain_row_end_[Sz(blocks)]++)] = rows_[Sz(q)];
     }
   }
+  pivots_ = m;
+  for (Index s = 0; s < m; ++s) step_of_row_[Sz(prow_[Sz(s)])] = s;
   return -1;
 }
 
-void FractionFreeLu::LoadRhs(const QVector& v, const std::vector<Index>* rows, bool scaled) {
+bool FractionFreeLu::EliminateChain(Index c, Index* dependent_step) {
   const Index m = m_;
-  mpz_set_ui(delta_, 1);
-  for (Index i = 0; i < m; ++i)
-    if (mpq_sgn(v[i].mpq()) != 0) mpz_lcm(delta_, delta_, mpq_denref(v[i].mpq()));
-  for (Index k = 0; k < m; ++k) {
-    const mpq_t& q = v[rows ? (*rows)[static_cast<std::size_t>(k)] : k].mpq();
-    mpz_ptr u = &u_[static_cast<std::size_t>(k)];
-    if (mpq_sgn(q) == 0) {
-      mpz_set_ui(u, 0);
-      continue;
+  const bool is_block = c < num_blocks_;
+  const Index sb = chain_step_begin_[Sz(c)], se = chain_step_end_[Sz(c)];
+  const Index rb = chain_row_begin_[Sz(c)], re = chain_row_end_[Sz(c)];
+  const Index border_begin = is_block ? m - border_ : m;  // a block carries the border columns
+  // Columns of the chain after s, then the border: [s + 1, se) ∪ [border_begin, m).
+  auto for_columns = [&](Index from, auto&& f) {
+    for (Index col = from; col < se; ++col) f(col);
+    for (Index col = border_begin; col < m; ++col) f(col);
+  };
+  for (Index s = sb; s < se; ++s) {
+    const Index slot = rb + (s - sb);
+    // Markowitz: the nonzero of column s whose row has the fewest nonzeros left (least fill).
+    Index best = -1, fewest = m + 1;
+    for (Index q = slot; q < re; ++q) {
+      const Index i = rows_[Sz(q)];
+      if (mpz_sgn(A(i, s)) == 0) continue;
+      Index count = 0;
+      for_columns(s + 1, [&](Index col) { count += mpz_sgn(A(i, col)) != 0 ? 1 : 0; });
+      if (count < fewest) {
+        fewest = count;
+        best = q;
+      }
     }
-    mpz_divexact(u, delta_, mpq_denref(q));
-    mpz_mul(u, u, mpq_numref(q));
-    if (scaled) mpz_mul(u, u, &scale_[static_cast<std::size_t>(k)]);
+    if (best < 0) {
+      *dependent_step = s;
+      return false;
+    }
+    std::swap(rows_[Sz(slot)], rows_[Sz(best)]);
+    const Index p = rows_[Sz(slot)];
+    prow_[Sz(s)] = p;
+    // The pivot row at level s (its U row); every later row with a nonzero in column s to level
+    // s + 1: M_ic ← (p_s M_ic − M_is M_pc)/P(s); M_is (level s) stays as L_is.
+    const Index from_p = level_[Sz(p)];
+    Lift(A(p, s), from_p, s, sb);
+    for_columns(s + 1, [&](Index col) { Lift(A(p, col), from_p, s, sb); });
+    level_[Sz(p)] = s;
+    mpz_set(piv_[Sz(s)].get(), A(p, s));
+    mpz_srcptr pivot = piv_[Sz(s)].get();
+    mpz_srcptr divisor = Divisor(s, sb);
+    for (Index q = slot + 1; q < re; ++q) {
+      const Index i = rows_[Sz(q)];
+      if (mpz_sgn(A(i, s)) == 0) continue;
+      const Index from = level_[Sz(i)];
+      Lift(A(i, s), from, s, sb);
+      for_columns(s + 1, [&](Index col) { Lift(A(i, col), from, s, sb); });
+      mpz_srcptr lis = A(i, s);
+      for_columns(s + 1, [&](Index col) {
+        mpz_ptr x = A(i, col);
+        mpz_srcptr upc = A(p, col);
+        if (mpz_sgn(upc) == 0) {
+          if (mpz_sgn(x) == 0) return;
+          mpz_mul(x, x, pivot);
+        } else {
+          mpz_mul(t_.get(), lis, upc);
+          mpz_mul(x, x, pivot);
+          mpz_sub(x, x, t_.get());
+        }
+        if (divisor) mpz_divexact(x, x, divisor);
+      });
+      level_[Sz(i)] = s + 1;
+    }
   }
+  // The rows without a pivot: their border entries at the block's last level, det(D_j)·(Schur row).
+  for (Index q = rb + (se - sb); q < re; ++q) {
+    const Index i = rows_[Sz(q)];
+    for (Index col = border_begin; col < m; ++col) Lift(A(i, col), level_[Sz(i)], se, sb);
+    level_[Sz(i)] = se;
+  }
+  return true;
 }
 
-void FractionFreeLu::Eliminate(bool transposed) {
-  const Index m = m_;
-  // L entry (i, k), i > k, and U entry (k, j), j > k, of M (or of N = Mᵀ Pᵀ: L_N = Uᵀ, U_N = Lᵀ).
-  auto lower = [&](Index i, Index k) { return transposed ? A(k, i) : A(i, k); };
-  auto upper = [&](Index k, Index j) { return transposed ? A(j, k) : A(k, j); };
-  for (Index i = 0; i < m; ++i) level_[static_cast<std::size_t>(i)] = 0;
-  for (Index k = 0; k < m; ++k) {
-    mpz_ptr uk = &u_[static_cast<std::size_t>(k)];
-    Lift(uk, level_[static_cast<std::size_t>(k)], k);
-    level_[static_cast<std::size_t>(k)] = k;
-    if (mpz_sgn(uk) == 0) continue;
-    mpz_srcptr next = &pivot_[static_cast<std::size_t>(k + 1)];
-    mpz_srcptr prev = &pivot_[static_cast<std::size_t>(k)];
-    for (Index i = k + 1; i < m; ++i) {
-      mpz_srcptr lik = lower(i, k);
-      if (mpz_sgn(lik) == 0) continue;
-      mpz_ptr ui = &u_[static_cast<std::size_t>(i)];
-      Lift(ui, level_[static_cast<std::size_t>(i)], k);
-      mpz_mul(t_, lik, uk);
-      mpz_mul(ui, ui, next);
-      mpz_sub(ui, ui, t_);
-      mpz_divexact(ui, ui, prev);
-      level_[static_cast<std::size_t>(i)] = k + 1;
+FractionFreeLu::Index FractionFreeLu::Dependent(Index c, Index step) {
+  // Pivots were taken at steps 0…step−1 (chains are contiguous in step order). The unpivoted
+  // rows: chain c's own, the earlier blocks' rows already passed to the border, the later chains'.
+  pivots_ = step;
+  const Index sb = chain_step_begin_[Sz(c)];
+  Index next = step;
+  for (Index q = chain_row_begin_[Sz(c)] + (step - sb); q < chain_row_end_[Sz(c)]; ++q) prow_[Sz(next++)] = rows_[Sz(q)];
+  if (c < num_blocks_) {
+    for (Index q = m_; q < chain_row_end_[Sz(num_blocks_)]; ++q) prow_[Sz(next++)] = rows_[Sz(q)];
+    for (Index j = c + 1; j < num_blocks_; ++j)
+      for (Index q = chain_row_begin_[Sz(j)]; q < chain_row_end_[Sz(j)]; ++q) prow_[Sz(next++)] = rows_[Sz(q)];
+  }
+  return ecol_[Sz(step)];
+}
+
+void FractionFreeLu::ForwardChain(Index c) {
+  const Index sb = chain_step_begin_[Sz(c)], se = chain_step_end_[Sz(c)];
+  const Index rb = chain_row_begin_[Sz(c)], re = chain_row_end_[Sz(c)];
+  for (Index s = sb; s < se; ++s) {
+    const Index slot = rb + (s - sb);
+    const Index p = prow_[Sz(s)];
+    mpz_ptr up = Z(u_, p);
+    Lift(up, level_[Sz(p)], s, sb);
+    level_[Sz(p)] = s;
+    if (mpz_sgn(up) == 0) continue;
+    mpz_srcptr pivot = piv_[Sz(s)].get();
+    mpz_srcptr divisor = Divisor(s, sb);
+    for (Index q = slot + 1; q < re; ++q) {
+      const Index i = rows_[Sz(q)];
+      mpz_srcptr lis = A(i, s);
+      if (mpz_sgn(lis) == 0) continue;
+      mpz_ptr ui = Z(u_, i);
+      Lift(ui, level_[Sz(i)], s, sb);
+      Eliminate(ui, lis, up, pivot, divisor);
+      level_[Sz(i)] = s + 1;
     }
   }
-  // Row k of the eliminated system at level k: Σ_{j≥k} U_kj z_j = u_k; Z = det·z is integral.
-  mpz_srcptr det = &pivot_[static_cast<std::size_t>(m)];
-  for (Index k = m - 1; k >= 0; --k) {
-    mpz_ptr zk = &z_[static_cast<std::size_t>(k)];
-    mpz_mul(zk, det, &u_[static_cast<std::size_t>(k)]);
-    for (Index j = k + 1; j < m; ++j) {
-      mpz_srcptr ukj = upper(k, j);
-      mpz_srcptr zj = &z_[static_cast<std::size_t>(j)];
-      if (mpz_sgn(ukj) == 0 || mpz_sgn(zj) == 0) continue;
-      mpz_submul(zk, ukj, zj);
-    }
-    mpz_divexact(zk, zk, &pivot_[static_cast<std::size_t>(k + 1)]);
+  for (Index q = rb + (se - sb); q < re; ++q) {
+    const Index i = rows_[Sz(q)];
+    Lift(Z(u_, i), level_[Sz(i)], se, sb);
+    level_[Sz(i)] = se;
   }
 }
 
 void FractionFreeLu::Solve(QVector& v) {
-  // B x = v ⇔ M (S⁻¹x δ) = V: x = S Z/(det·δ).
-  LoadRhs(v, &perm_, false);
-  Eliminate(false);
-  mpz_mul(det_delta_, &pivot_[static_cast<std::size_t>(m_)], delta_);
-  for (Index k = 0; k < m_; ++k) {
-    mpz_srcptr zk = &z_[static_cast<std::size_t>(k)];
-    if (mpz_sgn(zk) == 0) {
-      v[k] = Q(0);
-      continue;
+  // B x = v ⇔ M X = V with X = δ S⁻¹x, V = δ v.
+  const Index m = m_, blocks = num_blocks_, border_begin = m - border_;
+  mpz_ptr delta = delta_.get();
+  mpz_set_ui(delta, 1);
+  for (Index i = 0; i < m; ++i)
+    if (mpq_sgn(v[i].mpq()) != 0) mpz_lcm(delta, delta, mpq_denref(v[i].mpq()));
+  for (Index i = 0; i < m; ++i) {
+    const mpq_t& q = v[i].mpq();
+    mpz_ptr u = Z(u_, i);
+    if (mpq_sgn(q) == 0) {
+      mpz_set_ui(u, 0);
+    } else {
+      mpz_divexact(u, delta, mpq_denref(q));
+      mpz_mul(u, u, mpq_numref(q));
     }
-    mpz_mul(mpq_numref(out_), zk, &scale_[static_cast<std::size_t>(k)]);
-    mpz_set(mpq_denref(out_), det_delta_);
-    mpq_canonicalize(out_);
-    v[k] = Q(out_);
+  }
+  for (Index j = 0; j < blocks; ++j) {
+    for (Index q = chain_row_begin_[Sz(j)]; q < chain_row_end_[Sz(j)]; ++q)
+      level_[Sz(rows_[Sz(q)])] = chain_step_begin_[Sz(j)];
+    ForwardChain(j);
+  }
+  for (Index q = m; q < chain_row_end_[Sz(blocks)]; ++q) level_[Sz(rows_[Sz(q)])] = border_begin;
+  ForwardChain(blocks);
+  // The border: Z_e = det(S̃)·X_e, Bareiss back substitution on the pivot rows at their levels.
+  mpz_ptr det_s = det_.get();
+  mpz_set_ui(det_s, 1);
+  if (border_ > 0) mpz_set(det_s, piv_[Sz(m - 1)].get());
+  for (Index s = m - 1; s >= border_begin; --s) {
+    const Index p = prow_[Sz(s)];
+    mpz_ptr zs = Z(z_, s);
+    mpz_mul(zs, det_s, Z(u_, p));
+    for (Index col = s + 1; col < m; ++col)
+      if (mpz_sgn(A(p, col)) != 0 && mpz_sgn(Z(z_, col)) != 0) mpz_submul(zs, A(p, col), Z(z_, col));
+    mpz_divexact(zs, zs, piv_[Sz(s)].get());
+  }
+  // Block j: Y_s = (det_j·(det_S·u_p − Σ_e U_pe Z_e) − Σ_{c>s} U_pc Y_c)/p_s = det_j·det_S·X_s.
+  for (Index j = 0; j < blocks; ++j) {
+    const Index sb = chain_step_begin_[Sz(j)], se = chain_step_end_[Sz(j)];
+    if (se == sb) continue;
+    mpz_srcptr det_j = piv_[Sz(se - 1)].get();
+    for (Index s = se - 1; s >= sb; --s) {
+      const Index p = prow_[Sz(s)];
+      mpz_ptr t = t2_.get();
+      mpz_mul(t, det_s, Z(u_, p));
+      for (Index col = border_begin; col < m; ++col)
+        if (mpz_sgn(A(p, col)) != 0 && mpz_sgn(Z(z_, col)) != 0) mpz_submul(t, A(p, col), Z(z_, col));
+      mpz_ptr zs = Z(z_, s);
+      mpz_mul(zs, det_j, t);
+      for (Index col = s + 1; col < se; ++col)
+        if (mpz_sgn(A(p, col)) != 0 && mpz_sgn(Z(z_, col)) != 0) mpz_submul(zs, A(p, col), Z(z_, col));
+      mpz_divexact(zs, zs, piv_[Sz(s)].get());
+    }
+  }
+  // x at position ecol_s = s_s·Z_s/(det_j·det_S·δ) (det_j = 1 on the border).
+  mpq_ptr out = out_.get();
+  for (Index c = 0; c <= blocks; ++c) {
+    const Index sb = chain_step_begin_[Sz(c)], se = chain_step_end_[Sz(c)];
+    if (se == sb) continue;
+    mpz_ptr den = den_.get();
+    mpz_mul(den, det_s, delta);
+    if (c < blocks) mpz_mul(den, den, piv_[Sz(se - 1)].get());
+    for (Index s = sb; s < se; ++s) {
+      const Index position = ecol_[Sz(s)];
+      mpz_srcptr zs = Z(z_, s);
+      if (mpz_sgn(zs) == 0) {
+        v[position] = Q(0);
+        continue;
+      }
+      mpz_mul(mpq_numref(out), zs, scale_[Sz(s)].get());
+      mpz_set(mpq_denref(out), den);
+      if (mpz_sgn(den) < 0) {
+        mpz_neg(mpq_numref(out), mpq_numref(out));
+        mpz_neg(mpq_denref(out), mpq_denref(out));
+      }
+      mpq_canonicalize(out);
+      v[position] = Q(out);
+    }
+  }
+}
+
+void FractionFreeLu::SolveChainTransposed(Index c, std::vector<Integer>& g) {
+  // N = D_cᵀ (pivot order) has the Bareiss factors L_N = Uᵀ (U_ks = A(prow_k, s)) and
+  // U_N = Lᵀ (L_sk = A(prow_s, k)) with the same pivots.
+  const Index sb = chain_step_begin_[Sz(c)], se = chain_step_end_[Sz(c)];
+  if (se == sb) return;
+  for (Index s = sb; s < se; ++s) glevel_[Sz(s)] = sb;
+  for (Index k = sb; k < se; ++k) {
+    mpz_ptr gk = Z(g, k);
+    Lift(gk, glevel_[Sz(k)], k, sb);
+    glevel_[Sz(k)] = k;
+    if (mpz_sgn(gk) == 0) continue;
+    const Index pk = prow_[Sz(k)];
+    mpz_srcptr pivot = piv_[Sz(k)].get();
+    mpz_srcptr divisor = Divisor(k, sb);
+    for (Index i = k + 1; i < se; ++i) {
+      mpz_srcptr l = A(pk, i);
+      if (mpz_sgn(l) == 0) continue;
+      mpz_ptr gi = Z(g, i);
+      Lift(gi, glevel_[Sz(i)], k, sb);
+      Eliminate(gi, l, gk, pivot, divisor);
+      glevel_[Sz(i)] = k + 1;
+    }
+  }
+  mpz_srcptr det = piv_[Sz(se - 1)].get();
+  for (Index k = se - 1; k >= sb; --k) {
+    mpz_ptr gk = Z(g, k);
+    mpz_mul(gk, gk, det);
+    for (Index i = k + 1; i < se; ++i) {
+      mpz_srcptr l = A(prow_[Sz(i)], k);
+      if (mpz_sgn(l) != 0 && mpz_sgn(Z(g, i)) != 0) mpz_submul(gk, l, Z(g, i));
+    }
+    mpz_divexact(gk, gk, piv_[Sz(k)].get());
   }
 }
 
 void FractionFreeLu::SolveTransposed(QVector& v) {
-  // Bᵀy = v ⇔ Mᵀy = S v = C/δ ⇔ N (P y) = C with N = Mᵀ Pᵀ: y_{perm_k} = W_k/(det·δ).
-  LoadRhs(v, nullptr, true);
-  Eliminate(true);
-  mpz_mul(det_delta_, &pivot_[static_cast<std::size_t>(m_)], delta_);
-  for (Index k = 0; k < m_; ++k) {
-    mpz_srcptr wk = &z_[static_cast<std::size_t>(k)];
-    const Index row = perm_[static_cast<std::size_t>(k)];
-    if (mpz_sgn(wk) == 0) {
-      v[row] = Q(0);
+  // Bᵀy = v ⇔ Mᵀ Y = C with C = δ S v, Y = δ y. Block columns touch only their block's rows:
+  // D_jᵀ Y_Pj + F_jᵀ Y_Rj = C_j, and the border Σ_j (E_jᵀ Y_Pj + G_jᵀ Y_Rj) = C_E.
+  const Index m = m_, blocks = num_blocks_, border_begin = m - border_;
+  mpz_ptr delta = delta_.get();
+  mpz_set_ui(delta, 1);
+  for (Index k = 0; k < m; ++k)
+    if (mpq_sgn(v[k].mpq()) != 0) mpz_lcm(delta, delta, mpq_denref(v[k].mpq()));
+  for (Index s = 0; s < m; ++s) {  // z_ ← C by step
+    const mpq_t& q = v[ecol_[Sz(s)]].mpq();
+    mpz_ptr cs = Z(z_, s);
+    if (mpq_sgn(q) == 0) {
+      mpz_set_ui(cs, 0);
       continue;
     }
-    mpz_set(mpq_numref(out_), wk);
-    mpz_set(mpq_denref(out_), det_delta_);
-    mpq_canonicalize(out_);
-    v[row] = Q(out_);
+    mpz_divexact(cs, delta, mpq_denref(q));
+    mpz_mul(cs, cs, mpq_numref(q));
+    mpz_mul(cs, cs, scale_[Sz(s)].get());
   }
-  for (Index k = 0; k < m_; ++k)
-    mpz_set(&y_[static_cast<std::size_t>(perm_[static_cast<std::size_t>(k)])], &z_[static_cast<std::size_t>(k)]);
-  mpz_set(y_denominator_, det_delta_);
-}
-
-void FractionFreeLu::CopyColumns(const FractionFreeLu& other) {
-  ClearAll(&column_value_);
-  ClearAll(&column_scale_);
-  column_start_ = other.column_start_;
-  column_row_ = other.column_row_;
-  InitAll(&column_value_, other.column_value_.size());
-  InitAll(&column_scale_, other.column_scale_.size());
-  for (std::size_t p = 0; p < column_value_.size(); ++p) mpz_set(&column_value_[p], &other.column_value_[p]);
-  for (std::size_t j = 0; j < column_scale_.size(); ++j) mpz_set(&column_scale_[j], &other.column_scale_[j]);
+  auto det_of = [&](Index j) -> mpz_srcptr {
+    const Index se = chain_step_end_[Sz(j)];
+    return se > chain_step_begin_[Sz(j)] ? piv_[Sz(se - 1)].get() : nullptr;  // nullptr: 1
+  };
+  // ω_j = det_j·D_j⁻ᵀ C_j into w_ (by step).
+  for (Index j = 0; j < blocks; ++j) {
+    y_block_nonzero_[Sz(j)] = 0;
+    for (Index s = chain_step_begin_[Sz(j)]; s < chain_step_end_[Sz(j)]; ++s) {
+      mpz_set(Z(w_, s), Z(z_, s));
+      if (mpz_sgn(Z(z_, s)) != 0) y_block_nonzero_[Sz(j)] = 1;
+    }
+    if (y_block_nonzero_[Sz(j)]) SolveChainTransposed(j, w_);
+  }
+  // The border: S̃ᵀŷ = H, H = C_E − Σ_j E_jᵀ ω_j/det_j, accumulated as g_/den (g_ by border step),
+  // then ζ = det_S·S̃⁻ᵀ(den·H), ŷ = ζ/(det_S·den), and y_r = det_j(r)·ŷ_r on the Schur rows.
+  mpz_ptr den = den_.get();
+  mpz_set_ui(den, 1);
+  mpz_ptr det_s = det_.get();
+  mpz_set_ui(det_s, 1);
+  if (border_ > 0) {
+    for (Index e = border_begin; e < m; ++e) mpz_set(Z(g_, e), Z(z_, e));
+    for (Index j = 0; j < blocks; ++j) {
+      if (!y_block_nonzero_[Sz(j)]) continue;
+      const Index sb = chain_step_begin_[Sz(j)], se = chain_step_end_[Sz(j)];
+      bool any = false;
+      for (Index e = border_begin; e < m; ++e) {  // u_[e] ← (E_jᵀ ω_j)_e
+        mpz_ptr t = Z(u_, e);
+        mpz_set_ui(t, 0);
+        const Index k = ecol_[Sz(e)];
+        for (Index p = pattern_start_[Sz(k)]; p < pattern_start_[Sz(k) + 1]; ++p) {
+          const Index r = pattern_row_[Sz(p)];
+          const Index step = step_of_row_[Sz(r)];
+          if (step >= sb && step < se && mpz_sgn(Z(w_, step)) != 0) mpz_addmul(t, original_[Sz(p)].get(), Z(w_, step));
+        }
+        any = any || mpz_sgn(t) != 0;
+      }
+      if (!any) continue;
+      mpz_srcptr det_j = det_of(j);
+      for (Index e = border_begin; e < m; ++e) {  // H/den − t/det_j = (H·det_j − t·den)/(den·det_j)
+        mpz_ptr h = Z(g_, e);
+        mpz_mul(h, h, det_j);
+        mpz_submul(h, Z(u_, e), den);
+      }
+      mpz_mul(den, den, det_j);
+    }
+    SolveChainTransposed(blocks, g_);
+    mpz_set(det_s, piv_[Sz(m - 1)].get());
+  }
+  // y by row: each block over its own denominator y_den_[j].
+  for (Index j = 0; j < blocks; ++j) {
+    const Index sb = chain_step_begin_[Sz(j)], se = chain_step_end_[Sz(j)];
+    const Index rb = chain_row_begin_[Sz(j)], re = chain_row_end_[Sz(j)];
+    mpz_srcptr det_j = det_of(j);
+    bool schur_nonzero = false;
+    for (Index q = rb + (se - sb); q < re; ++q)
+      if (mpz_sgn(Z(g_, step_of_row_[Sz(rows_[Sz(q)])])) != 0) schur_nonzero = true;
+    mpz_ptr yd = Z(y_den_, j);
+    if (!schur_nonzero) {
+      // y_Pj = ω_j/det_j, y_Rj = 0.
+      if (det_j && y_block_nonzero_[Sz(j)]) {
+        mpz_set(yd, det_j);
+      } else {
+        mpz_set_ui(yd, 1);
+      }
+      for (Index s = sb; s < se; ++s) {
+        if (y_block_nonzero_[Sz(j)]) {
+          mpz_set(Z(y_, prow_[Sz(s)]), Z(w_, s));
+        } else {
+          mpz_set_ui(Z(y_, prow_[Sz(s)]), 0);
+        }
+      }
+      for (Index q = rb + (se - sb); q < re; ++q) mpz_set_ui(Z(y_, rows_[Sz(q)]), 0);
+    } else {
+      // y_Pj = D_j⁻ᵀ(C_j − F_jᵀ y_Rj): with y_Rj = det_j·ζ/(det_S·den), the integer right-hand side
+      // w_s = det_S·den·C_s − Σ_{r∈R_j} M_rs·det_j·ζ_r and y_Pj = det_j D_j⁻ᵀ w/(det_j·det_S·den).
+      mpz_ptr scaled = scaled_.get();
+      mpz_mul(scaled, det_s, den);
+      for (Index s = sb; s < se; ++s) {
+        mpz_ptr ws = Z(w_, s);
+        mpz_mul(ws, scaled, Z(z_, s));
+        const Index k = ecol_[Sz(s)];
+        for (Index p = pattern_start_[Sz(k)]; p < pattern_start_[Sz(k) + 1]; ++p) {
+          const Index step = step_of_row_[Sz(pattern_row_[Sz(p)])];
+          if (step < border_begin || mpz_sgn(Z(g_, step)) == 0) continue;
+          mpz_mul(t_.get(), original_[Sz(p)].get(), Z(g_, step));
+          if (det_j) mpz_mul(t_.get(), t_.get(), det_j);
+          mpz_sub(ws, ws, t_.get());
+        }
+      }
+      SolveChainTransposed(j, w_);
+      mpz_set(yd, scaled);
+      if (det_j) mpz_mul(yd, yd, det_j);
+      for (Index s = sb; s < se; ++s) mpz_set(Z(y_, prow_[Sz(s)]), Z(w_, s));
+      for (Index q = rb + (se - sb); q < re; ++q) {
+        const Index r = rows_[Sz(q)];
+        mpz_ptr y = Z(y_, r);
+        mpz_set(y, Z(g_, step_of_row_[Sz(r)]));
+        if (det_j) {
+          mpz_mul(y, y, det_j);
+          mpz_mul(y, y, det_j);
+        }
+      }
+    }
+    mpz_mul(yd, yd, delta);
+    if (mpz_sgn(yd) < 0) {
+      mpz_neg(yd, yd);
+      for (Index q = rb; q < re; ++q) mpz_neg(Z(y_, rows_[Sz(q)]), Z(y_, rows_[Sz(q)]));
+    }
+  }
+  mpq_ptr out = out_.get();
+  for (Index i = 0; i < m; ++i) {
+    mpz_srcptr y = Z(y_, i);
+    if (mpz_sgn(y) == 0) {
+      v[i] = Q(0);
+      continue;
+    }
+    mpz_set(mpq_numref(out), y);
+    mpz_set(mpq_denref(out), Z(y_den_, block_of_row_[Sz(i)]));
+    mpq_canonicalize(out);
+    v[i] = Q(out);
+  }
 }
 
 void FractionFreeLu::SetColumns(const std::vector<Index>& col_start, const std::vector<Index>& row_index,
                                 const std::vector<Q>& value) {
-  ClearAll(&column_value_);
-  ClearAll(&column_scale_);
   column_start_ = col_start;
   column_row_ = row_index;
   const std::size_t n = col_start.empty() ? 0 : col_start.size() - 1;
-  InitAll(&column_value_, value.size());
-  InitAll(&column_scale_, n);
+  column_value_.assign(value.size(), Integer());
+  column_scale_.assign(n, Integer());
   for (std::size_t j = 0; j < n; ++j) {
-    mpz_ptr s = &column_scale_[j];
+    mpz_ptr s = column_scale_[j].get();
     mpz_set_ui(s, 1);
-    const auto first = static_cast<std::size_t>(col_start[j]), last = static_cast<std::size_t>(col_start[j + 1]);
+    const auto first = Sz(col_start[j]), last = Sz(col_start[j + 1]);
     for (std::size_t p = first; p < last; ++p) mpz_lcm(s, s, mpq_denref(value[p].mpq()));
     for (std::size_t p = first; p < last; ++p) {
-      mpz_divexact(&column_value_[p], s, mpq_denref(value[p].mpq()));
-      mpz_mul(&column_value_[p], &column_value_[p], mpq_numref(value[p].mpq()));
+      mpz_divexact(column_value_[p].get(), s, mpq_denref(value[p].mpq()));
+      mpz_mul(column_value_[p].get(), column_value_[p].get(), mpq_numref(value[p].mpq()));
     }
   }
 }
 
 void FractionFreeLu::ColumnTimesY(Index j) {
-  mpz_set_ui(t_, 0);
-  const auto first = static_cast<std::size_t>(column_start_[static_cast<std::size_t>(j)]);
-  const auto last = static_cast<std::size_t>(column_start_[static_cast<std::size_t>(j) + 1]);
+  // A_jᵀy = Σ_b (Σ_{p in block b} column_value_p·y_row(p))/y_den_b, combined as t_/den_.
+  Index touched = 0;
+  const auto first = Sz(column_start_[Sz(j)]), last = Sz(column_start_[Sz(j) + 1]);
   for (std::size_t p = first; p < last; ++p) {
-    mpz_srcptr y = &y_[static_cast<std::size_t>(column_row_[p])];
-    if (mpz_sgn(y) != 0) mpz_addmul(t_, &column_value_[p], y);
+    const Index r = column_row_[p];
+    mpz_srcptr y = Z(y_, r);
+    if (mpz_sgn(y) == 0) continue;
+    const Index b = block_of_row_[Sz(r)];
+    if (!mark_[Sz(b)]) {
+      mark_[Sz(b)] = 1;
+      mpz_set_ui(Z(sums_, b), 0);
+      touched_[Sz(touched++)] = b;
+    }
+    mpz_addmul(Z(sums_, b), column_value_[p].get(), y);
+  }
+  mpz_set_ui(t_.get(), 0);
+  mpz_set_ui(den_.get(), 1);
+  for (Index k = 0; k < touched; ++k) {
+    const Index b = touched_[Sz(k)];
+    mark_[Sz(b)] = 0;
+    if (k == 0) {
+      mpz_set(t_.get(), Z(sums_, b));
+      mpz_set(den_.get(), Z(y_den_, b));
+      continue;
+    }
+    mpz_mul(t_.get(), t_.get(), Z(y_den_, b));
+    mpz_addmul(t_.get(), Z(sums_, b), den_.get());
+    mpz_mul(den_.get(), den_.get(), Z(y_den_, b));
   }
 }
 
 int FractionFreeLu::ReducedCostSign(const Q& c, Index j) {
   ColumnTimesY(j);
-  if (mpz_sgn(t_) == 0) return mpq_sgn(c.mpq());
-  // sign((c_num·s_j·D − c_den·t)/(c_den·s_j·D)) with c_den, s_j > 0: sign of the numerator times sign(D).
-  mpz_mul(scaled_, &column_scale_[static_cast<std::size_t>(j)], y_denominator_);
-  mpz_mul(mpq_numref(out_), mpq_numref(c.mpq()), scaled_);
-  mpz_submul(mpq_numref(out_), mpq_denref(c.mpq()), t_);
-  return mpz_sgn(mpq_numref(out_)) * mpz_sgn(y_denominator_);
+  if (mpz_sgn(t_.get()) == 0) return mpq_sgn(c.mpq());
+  // sign((c_num·s_j·D − c_den·t)/(c_den·s_j·D)) with c_den, s_j, D > 0: the numerator's sign.
+  mpq_ptr out = out_.get();
+  mpz_mul(scaled_.get(), column_scale_[Sz(j)].get(), den_.get());
+  mpz_mul(mpq_numref(out), mpq_numref(c.mpq()), scaled_.get());
+  mpz_submul(mpq_numref(out), mpq_denref(c.mpq()), t_.get());
+  return mpz_sgn(mpq_numref(out));
 }
 
 FractionFreeLu::Q FractionFreeLu::ReducedCost(const Q& c, Index j) {
-  // A_jᵀy = t/(s_j·D) with t = Σ_p column_value_p·y_row(p): c − that = (c_num·s_j·D − c_den·t)/(c_den·s_j·D).
+  // A_jᵀy = t/(s_j·D): c − that = (c_num·s_j·D − c_den·t)/(c_den·s_j·D).
   ColumnTimesY(j);
-  if (mpz_sgn(t_) == 0) return c;
-  mpz_mul(scaled_, &column_scale_[static_cast<std::size_t>(j)], y_denominator_);
-  mpz_mul(mpq_numref(out_), mpq_numref(c.mpq()), scaled_);
-  mpz_submul(mpq_numref(out_), mpq_denref(c.mpq()), t_);
-  mpz_mul(mpq_denref(out_), mpq_denref(c.mpq()), scaled_);
-  mpq_canonicalize(out_);
-  return Q(out_);
+  if (mpz_sgn(t_.get()) == 0) return c;
+  mpq_ptr out = out_.get();
+  mpz_mul(scaled_.get(), column_scale_[Sz(j)].get(), den_.get());
+  mpz_mul(mpq_numref(out), mpq_numref(c.mpq()), scaled_.get());
+  mpz_submul(mpq_numref(out), mpq_denref(c.mpq()), t_.get());
+  mpz_mul(mpq_denref(out), mpq_denref(c.mpq()), scaled_.get());
+  mpq_canonicalize(out);
+  return Q(out);
 }
 
 }  // namespace internal

@@ -46,6 +46,9 @@ class ExactSupportOracle {
     QSimplex::Options so;
     so.max_iterations = options.max_exact_iterations;
     so.report_reduced_costs = false;  // an answer reads x and the basis only (LP-017)
+    exact_options_ = so;
+    attempt_options_ = so;
+    attempt_options_.max_iterations = std::min(so.max_iterations, 1);
     exact_.set_options(so);
     exact_.Load(BuildRobustLp<Q>(m, RobustLpKind::kSupport));  // exact data (STB-011)
     objective_ = QSimplex::Vector::Zero(exact_.problem().cols());
@@ -73,6 +76,23 @@ class ExactSupportOracle {
       const LpBasis* basis = &floating_.last_support_summary().basis;
       if ((floating.status == LpStatus::kOptimal || floating.status == LpStatus::kInfeasible) && !basis->empty()) {
         from_optimal_basis = floating.status == LpStatus::kOptimal;
+        // EXP-007: a double optimal basis is tried exactly first (most are exactly optimal), with
+        // one pivot allowed; the boost runs only when that attempt does not certify it.
+        if (options_.precision_boost && from_optimal_basis) {
+          const auto t3 = Clock::now();
+          exact_.SetBasis(*basis);
+          exact_.set_options(attempt_options_);
+          exact_.Solve(&summary_);
+          exact_.set_options(exact_options_);
+          stats_->exact_lp_ms += MillisecondsSince(t3);
+          stats_->exact_iterations += summary_.iterations;
+          if (summary_.status != LpStatus::kIterationLimit) {  // a verdict: certified, or after one pivot
+            const bool certified =
+                summary_.status == LpStatus::kOptimal && summary_.iterations == 0 && summary_.basis_repairs == 0;
+            ++(certified ? stats_->certified_queries : stats_->fallback_queries);
+            return Answer(d);
+          }
+        }
         if (options_.precision_boost) {
           // EXP-006: long double from the double basis; its basis when it ends with a verdict.
           for (int axis = 0; axis < 3; ++axis) boost_objective_[axis] = -static_cast<long double>(rounded[axis]);
@@ -82,6 +102,7 @@ class ExactSupportOracle {
           boost_.Solve(&boost_summary_);
           stats_->boost_lp_ms += MillisecondsSince(t2);
           stats_->boost_iterations += boost_summary_.iterations;
+          ++stats_->boost_queries;
           if ((boost_summary_.status == LpStatus::kOptimal || boost_summary_.status == LpStatus::kInfeasible) &&
               !boost_summary_.basis.empty()) {
             basis = &boost_summary_.basis;
@@ -100,6 +121,19 @@ class ExactSupportOracle {
                              summary_.basis_repairs == 0;
       ++(certified ? stats_->certified_queries : stats_->fallback_queries);
     }
+    return Answer(d);
+  }
+
+  const RobustModel& model() const { return floating_.model(); }
+
+  /// The oracle of the exact loop: d is an exact facet normal.
+  SupportAnswer<Q> operator()(const QVec3& d) {
+    return Solve(d, Vec3(CGAL::to_double(d.x), CGAL::to_double(d.y), CGAL::to_double(d.z)));
+  }
+
+ private:
+  // The answer of the exact simplex's last solve (summary_).
+  SupportAnswer<Q> Answer(const QVec3& d) const {
     SupportAnswer<Q> answer;
     if (summary_.status == LpStatus::kOptimal) {
       answer.status = SupportStatus::kOptimal;
@@ -113,18 +147,11 @@ class ExactSupportOracle {
     return answer;
   }
 
-  const RobustModel& model() const { return floating_.model(); }
-
-  /// The oracle of the exact loop: d is an exact facet normal.
-  SupportAnswer<Q> operator()(const QVec3& d) {
-    return Solve(d, Vec3(CGAL::to_double(d.x), CGAL::to_double(d.y), CGAL::to_double(d.z)));
-  }
-
- private:
   RobustLp floating_;
   ExactPolyhedronOptions options_;
   ExactPolyhedron* stats_;
   QSimplex exact_;
+  QSimplex::Options exact_options_, attempt_options_;  // the attempt of EXP-007: at most one pivot
   QSimplex::Vector objective_;
   QSimplex::Summary summary_;
   LSimplex boost_;  // precision_boost: the support LP in long double (EXP-006)

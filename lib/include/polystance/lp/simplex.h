@@ -20,7 +20,7 @@ namespace polystance {
 namespace internal {
 /// A number type may bring its own basis factorization, LpScalarTraits<Scalar>::BasisFactor
 /// (LPX-013: fraction-free for exact rationals), with Index Factorize(const Matrix& basis)
-/// (−1, or the first dependent position; row_order() then lists the unpivoted rows from there),
+/// (−1, or the position of a dependent column; row_order()[pivots()…] then lists the unpivoted rows),
 /// Solve(Vector&) (v ← B₀⁻¹v) and SolveTransposed(Vector&) (v ← B₀⁻ᵀv). The simplex keeps its
 /// eta file on top. Without one, the dense LU below is used.
 struct NoBasisFactor {};

@@ -341,7 +341,7 @@ bool Simplex<Scalar>::Factorize() {
       if (k < 0) break;
       const auto& rows = basis_factor_.row_order();
       Index p = -1;
-      for (Index i = k; i < m_ && p < 0; ++i)
+      for (Index i = basis_factor_.pivots(); i < m_ && p < 0; ++i)
         if (position_[n_ + rows[i]] < 0) p = i;
       if (p < 0) return false;  // cannot happen: counted in LP-011
       const Index artificial = n_ + rows[p];

@@ -102,6 +102,9 @@ struct ExactPolyhedron {
   long exact_iterations = 0;   ///< exact simplex iterations over all queries
   long float_iterations = 0;   ///< floating simplex iterations (kCertified)
   double float_lp_ms = 0.0;    ///< time in the floating LPs (kCertified)
+  /// precision_boost: the queries that ran the long double solve, those whose double basis the
+  /// exact attempt did not settle (EXP-007).
+  int boost_queries = 0;
   long boost_iterations = 0;   ///< long double simplex iterations (precision_boost, EXP-006)
   double boost_lp_ms = 0.0;    ///< time in the long double LPs (precision_boost)
   double exact_lp_ms = 0.0;    ///< time in the exact LPs (recomputation and pivots)
