@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <cmath>
 #include <numeric>
 
 namespace polystance {
@@ -14,6 +15,19 @@ namespace {
 
 std::size_t Sz(Eigen::Index i) { return static_cast<std::size_t>(i); }
 
+// Divides den and every entry(k), k < count, by g = gcd(den, entry(0), entry(1), …) > 0: the
+// fractions entry(k)/den keep their values over a shorter common denominator.
+template <class Entry>
+void DivideByCommonFactor(mpz_ptr den, Eigen::Index count, Entry entry, mpz_ptr g) {
+  mpz_abs(g, den);
+  for (Eigen::Index k = 0; k < count && mpz_cmp_ui(g, 1) != 0; ++k)
+    if (mpz_sgn(entry(k)) != 0) mpz_gcd(g, g, entry(k));
+  if (mpz_cmp_ui(g, 1) == 0) return;
+  mpz_divexact(den, den, g);
+  for (Eigen::Index k = 0; k < count; ++k)
+    if (mpz_sgn(entry(k)) != 0) mpz_divexact(entry(k), entry(k), g);
+}
+
 }  // namespace
 
 void FractionFreeLu::Reserve(Index m) {
@@ -22,10 +36,13 @@ void FractionFreeLu::Reserve(Index m) {
   const std::size_t n = Sz(m), n1 = n + 1;
   a_.resize(n * n);
   original_.resize(n * n);
-  for (auto* v : {&piv_, &scale_, &u_, &z_, &g_, &w_, &y_, &y_den_, &sums_}) v->resize(n1);
+  for (auto* v : {&piv_, &scale_, &u_, &z_, &c_, &g_, &w_, &y_, &y_den_, &sums_}) v->resize(n1);
   pattern_start_.assign(n1, 0);
   pattern_row_.assign(n * n, 0);
+  chain_den_.resize(n1 + 1);
+  approx_y_.assign(n1, 0.0);
   for (auto* v : {&count_, &order_, &parent_, &size_, &root_block_, &col_block_, &step_of_row_, &cursor_, &ecol_,
+                  &step_of_position_, &chain_of_step_,
                   &prow_, &level_, &glevel_, &block_of_row_, &touched_})
     v->assign(n1, 0);
   for (auto* v : {&chain_step_begin_, &chain_step_end_, &chain_row_begin_, &chain_row_end_}) v->assign(n1 + 1, 0);
@@ -156,6 +173,9 @@ FractionFreeLu::Index FractionFreeLu::FindBlocks(const QMatrix& b) {
     ecol_[Sz(j >= 0 ? size_[Sz(j)]++ : next_border++)] = k;
   }
   for (Index i = 0; i < m; ++i) rows_[Sz(cursor_[Sz(block_of_row_[Sz(i)])]++)] = i;
+  for (Index c = 0; c <= blocks; ++c)
+    for (Index st = chain_step_begin_[Sz(c)]; st < chain_step_end_[Sz(c)]; ++st) chain_of_step_[Sz(st)] = c;
+  for (Index st = 0; st < m; ++st) step_of_position_[Sz(ecol_[Sz(st)])] = st;
   return -1;
 }
 
@@ -324,6 +344,11 @@ void FractionFreeLu::ForwardChain(Index c) {
 }
 
 void FractionFreeLu::Solve(QVector& v) {
+  SolveKept(v);
+  for (Index k = 0; k < m_; ++k) v[k] = SolutionValue(k);
+}
+
+void FractionFreeLu::SolveKept(const QVector& v) {
   // B x = v ⇔ M X = V with X = δ S⁻¹x, V = δ v.
   const Index m = m_, blocks = num_blocks_, border_begin = m - border_;
   mpz_ptr delta = delta_.get();
@@ -359,7 +384,11 @@ void FractionFreeLu::Solve(QVector& v) {
       if (mpz_sgn(A(p, col)) != 0 && mpz_sgn(Z(z_, col)) != 0) mpz_submul(zs, A(p, col), Z(z_, col));
     mpz_divexact(zs, zs, piv_[Sz(s)].get());
   }
-  // Block j: Y_s = (det_j·(det_S·u_p − Σ_e U_pe Z_e) − Σ_{c>s} U_pc Y_c)/p_s = det_j·det_S·X_s.
+  // X_E = Z_E/det_S in lowest common terms: q = det_S/g, P_E = Z_E/g, g = gcd(det_S, Z_E). The
+  // vertex's denominator q is far shorter than det_S (wall_push: ≈ 200 of ≈ 1700 bits), and
+  // the blocks below then carry q instead of det_S.
+  ReduceBorder(z_, det_s);
+  // Block j: Y_s = (det_j·(q·u_p − Σ_e U_pe P_e) − Σ_{c>s} U_pc Y_c)/p_s = det_j·q·X_s.
   for (Index j = 0; j < blocks; ++j) {
     const Index sb = chain_step_begin_[Sz(j)], se = chain_step_end_[Sz(j)];
     if (se == sb) continue;
@@ -377,31 +406,44 @@ void FractionFreeLu::Solve(QVector& v) {
       mpz_divexact(zs, zs, piv_[Sz(s)].get());
     }
   }
-  // x at position ecol_s = s_s·Z_s/(det_j·det_S·δ) (det_j = 1 on the border).
-  mpq_ptr out = out_.get();
+  // x at position ecol_s = s_s·Z_s/den_c, den_c = det_j·q·δ (det_j = 1 on the border), den_c > 0.
   for (Index c = 0; c <= blocks; ++c) {
     const Index sb = chain_step_begin_[Sz(c)], se = chain_step_end_[Sz(c)];
     if (se == sb) continue;
-    mpz_ptr den = den_.get();
+    mpz_ptr den = Z(chain_den_, c);
     mpz_mul(den, det_s, delta);
     if (c < blocks) mpz_mul(den, den, piv_[Sz(se - 1)].get());
-    for (Index s = sb; s < se; ++s) {
-      const Index position = ecol_[Sz(s)];
-      mpz_srcptr zs = Z(z_, s);
-      if (mpz_sgn(zs) == 0) {
-        v[position] = Q(0);
-        continue;
-      }
-      mpz_mul(mpq_numref(out), zs, scale_[Sz(s)].get());
-      mpz_set(mpq_denref(out), den);
-      if (mpz_sgn(den) < 0) {
-        mpz_neg(mpq_numref(out), mpq_numref(out));
-        mpz_neg(mpq_denref(out), mpq_denref(out));
-      }
-      mpq_canonicalize(out);
-      v[position] = Q(out);
+    if (mpz_sgn(den) < 0) {
+      mpz_neg(den, den);
+      for (Index s = sb; s < se; ++s) mpz_neg(Z(z_, s), Z(z_, s));
     }
   }
+}
+
+FractionFreeLu::Q FractionFreeLu::SolutionValue(Index position) {
+  const Index s = step_of_position_[Sz(position)];
+  mpz_srcptr zs = Z(z_, s);
+  if (mpz_sgn(zs) == 0) return Q(0);
+  mpq_ptr out = out_.get();
+  mpz_mul(mpq_numref(out), zs, scale_[Sz(s)].get());
+  mpz_set(mpq_denref(out), Z(chain_den_, chain_of_step_[Sz(s)]));
+  mpq_canonicalize(out);
+  return Q(out);
+}
+
+int FractionFreeLu::SolutionSign(Index position, const Q& bound) {
+  // sign(s·Z/den − p/q) = sign(s·Z·q − p·den) with den, q > 0: no gcd.
+  const Index s = step_of_position_[Sz(position)];
+  mpz_ptr t = t_.get();
+  mpz_mul(t, Z(z_, s), scale_[Sz(s)].get());
+  mpz_mul(t, t, mpq_denref(bound.mpq()));
+  mpz_submul(t, mpq_numref(bound.mpq()), Z(chain_den_, chain_of_step_[Sz(s)]));
+  return mpz_sgn(t);
+}
+
+void FractionFreeLu::ReduceBorder(std::vector<Integer>& v, mpz_ptr det) {
+  const Index begin = m_ - border_;
+  DivideByCommonFactor(det, border_, [&](Index k) { return Z(v, begin + k); }, scaled_.get());
 }
 
 void FractionFreeLu::SolveChainTransposed(Index c, std::vector<Integer>& g) {
@@ -447,9 +489,9 @@ void FractionFreeLu::SolveTransposed(QVector& v) {
   mpz_set_ui(delta, 1);
   for (Index k = 0; k < m; ++k)
     if (mpq_sgn(v[k].mpq()) != 0) mpz_lcm(delta, delta, mpq_denref(v[k].mpq()));
-  for (Index s = 0; s < m; ++s) {  // z_ ← C by step
+  for (Index s = 0; s < m; ++s) {  // c_ ← C by step
     const mpq_t& q = v[ecol_[Sz(s)]].mpq();
-    mpz_ptr cs = Z(z_, s);
+    mpz_ptr cs = Z(c_, s);
     if (mpq_sgn(q) == 0) {
       mpz_set_ui(cs, 0);
       continue;
@@ -466,8 +508,8 @@ void FractionFreeLu::SolveTransposed(QVector& v) {
   for (Index j = 0; j < blocks; ++j) {
     y_block_nonzero_[Sz(j)] = 0;
     for (Index s = chain_step_begin_[Sz(j)]; s < chain_step_end_[Sz(j)]; ++s) {
-      mpz_set(Z(w_, s), Z(z_, s));
-      if (mpz_sgn(Z(z_, s)) != 0) y_block_nonzero_[Sz(j)] = 1;
+      mpz_set(Z(w_, s), Z(c_, s));
+      if (mpz_sgn(Z(c_, s)) != 0) y_block_nonzero_[Sz(j)] = 1;
     }
     if (y_block_nonzero_[Sz(j)]) SolveChainTransposed(j, w_);
   }
@@ -478,7 +520,7 @@ void FractionFreeLu::SolveTransposed(QVector& v) {
   mpz_ptr det_s = det_.get();
   mpz_set_ui(det_s, 1);
   if (border_ > 0) {
-    for (Index e = border_begin; e < m; ++e) mpz_set(Z(g_, e), Z(z_, e));
+    for (Index e = border_begin; e < m; ++e) mpz_set(Z(g_, e), Z(c_, e));
     for (Index j = 0; j < blocks; ++j) {
       if (!y_block_nonzero_[Sz(j)]) continue;
       const Index sb = chain_step_begin_[Sz(j)], se = chain_step_end_[Sz(j)];
@@ -505,6 +547,7 @@ void FractionFreeLu::SolveTransposed(QVector& v) {
     }
     SolveChainTransposed(blocks, g_);
     mpz_set(det_s, piv_[Sz(m - 1)].get());
+    ReduceBorder(g_, det_s);  // ŷ = ζ/det_S in lowest common terms, as in Solve
   }
   // y by row: each block over its own denominator y_den_[j].
   for (Index j = 0; j < blocks; ++j) {
@@ -537,7 +580,7 @@ void FractionFreeLu::SolveTransposed(QVector& v) {
       mpz_mul(scaled, det_s, den);
       for (Index s = sb; s < se; ++s) {
         mpz_ptr ws = Z(w_, s);
-        mpz_mul(ws, scaled, Z(z_, s));
+        mpz_mul(ws, scaled, Z(c_, s));
         const Index k = ecol_[Sz(s)];
         for (Index p = pattern_start_[Sz(k)]; p < pattern_start_[Sz(k) + 1]; ++p) {
           const Index step = step_of_row_[Sz(pattern_row_[Sz(p)])];
@@ -572,12 +615,14 @@ void FractionFreeLu::SolveTransposed(QVector& v) {
     mpz_srcptr y = Z(y_, i);
     if (mpz_sgn(y) == 0) {
       v[i] = Q(0);
+      approx_y_[Sz(i)] = 0.0;
       continue;
     }
     mpz_set(mpq_numref(out), y);
     mpz_set(mpq_denref(out), Z(y_den_, block_of_row_[Sz(i)]));
     mpq_canonicalize(out);
     v[i] = Q(out);
+    approx_y_[Sz(i)] = mpq_get_d(out);
   }
 }
 
@@ -598,6 +643,32 @@ void FractionFreeLu::SetColumns(const std::vector<Index>& col_start, const std::
       mpz_mul(column_value_[p].get(), column_value_[p].get(), mpq_numref(value[p].mpq()));
     }
   }
+  approx_value_.resize(value.size());
+  for (std::size_t p = 0; p < value.size(); ++p) approx_value_[p] = mpq_get_d(value[p].mpq());
+}
+
+int FractionFreeLu::EstimatedReducedCostSign(const Q& c, Index j) const {
+  // LPX-001's filter: with the double images of c, A_j and y (relative error ≤ 2⁻⁵² each, in the
+  // normal range), |d̃ − d| ≤ (k + 4)·2⁻⁵²·M, M = |c̃| + Σ|ã_i ỹ_i|, k the column's nonzeros.
+  const double cd = mpq_get_d(c.mpq());
+  if (cd == 0.0 && mpq_sgn(c.mpq()) != 0) return 2;
+  double d = cd, magnitude = std::abs(cd);
+  const auto first = Sz(column_start_[Sz(j)]), last = Sz(column_start_[Sz(j) + 1]);
+  for (std::size_t p = first; p < last; ++p) {
+    const double y = approx_y_[Sz(column_row_[p])];
+    if (y == 0.0) {
+      if (mpz_sgn(y_[Sz(column_row_[p])].get()) != 0) return 2;  // y_i underflowed
+      continue;
+    }
+    const double a = approx_value_[p];
+    if (!(std::abs(a) > 1e-200 && std::abs(y) > 1e-200 && std::abs(y) < 1e200)) return 2;
+    const double t = a * y;
+    d -= t;
+    magnitude += std::abs(t);
+  }
+  const double bound = static_cast<double>(last - first + 4) * 4.5e-16 * magnitude + 1e-290;
+  if (std::abs(d) > bound) return d > 0 ? 1 : -1;
+  return 2;  // inconclusive
 }
 
 void FractionFreeLu::ColumnTimesY(Index j) {
@@ -633,6 +704,7 @@ void FractionFreeLu::ColumnTimesY(Index j) {
 }
 
 int FractionFreeLu::ReducedCostSign(const Q& c, Index j) {
+  if (const int estimate = EstimatedReducedCostSign(c, j); estimate != 2) return estimate;
   ColumnTimesY(j);
   if (mpz_sgn(t_.get()) == 0) return mpq_sgn(c.mpq());
   // sign((c_num·s_j·D − c_den·t)/(c_den·s_j·D)) with c_den, s_j, D > 0: the numerator's sign.

@@ -20,7 +20,8 @@
 /// before a level, 1 at the start of a block).
 ///
 /// B x = v: V = δ·v (δ the lcm of v's denominators) eliminated with the same steps; back
-/// substitution gives Z_E = det(S̃)·X_E on the border and Y_j = det(D_j)·det(S̃)·X_j in block j,
+/// substitution gives Z_E = det(S̃)·X_E on the border, reduced to P_E/q by gcd(det(S̃), Z_E) (q is
+/// the vertex's short denominator), and Y_j = det(D_j)·q·X_j in block j,
 /// integers by Cramer's rule, so x costs one gcd per entry, at the end. Bᵀy = v: per block
 /// ω_j = det(D_j)·D_j⁻ᵀ C_j (the transposed Bareiss factors of the block: Uᵀ and Lᵀ), the border
 /// equations S̃ᵀŷ = C_E − Σ E_jᵀ D_j⁻ᵀ C_j, then y_j = D_j⁻ᵀ(C_j − F_jᵀ y_R) for the blocks whose
@@ -111,6 +112,13 @@ class FractionFreeLu {
   Index block_of_row(Index i) const { return block_of_row_[static_cast<std::size_t>(i)]; }
   /// v ← B⁻¹ v (v indexed by rows in, by basis positions out).
   void Solve(QVector& v);
+  /// x = B⁻¹ v kept as integers over one denominator per block (no gcd); read it with
+  /// SolutionValue and SolutionSign (LPX-017).
+  void SolveKept(const QVector& v);
+  /// x at a basis position of the last SolveKept (or Solve), canonical: one gcd.
+  Q SolutionValue(Index position);
+  /// sign(x_position − bound) for the last SolveKept, by integer products (no gcd).
+  int SolutionSign(Index position, const Q& bound);
   /// v ← B⁻ᵀ v (v indexed by basis positions in, by rows out). Keeps the result as integers over
   /// one denominator per block for ReducedCost.
   void SolveTransposed(QVector& v);
@@ -144,6 +152,10 @@ class FractionFreeLu {
   void ForwardChain(Index c);
   // g (indexed by step, chain c's steps) ← det(D_c)·D_c⁻ᵀ g, with the transposed factors.
   void SolveChainTransposed(Index c, std::vector<Integer>& g);
+  // v (by border step) / det in lowest common terms: both divided by gcd(det, v_E).
+  void ReduceBorder(std::vector<Integer>& v, mpz_ptr det);
+  // LPX-001's double filter on c − A_jᵀy: its sign when the estimate proves it, else 2.
+  int EstimatedReducedCostSign(const Q& c, Index j) const;
   // t ← Σ_p column_value_p·y_row(p) over block b's rows of column j, in ColumnTimesY.
   void ColumnTimesY(Index j);
   // Fills the row order after a dependent step of chain c and returns the column's position.
@@ -156,7 +168,8 @@ class FractionFreeLu {
   std::vector<Integer> piv_;      // m: the pivot of each step
   std::vector<Integer> scale_;    // m: column scales, by elimination column
   std::vector<Integer> u_;        // m, by row: right-hand side being eliminated
-  std::vector<Integer> z_;        // m, by step: solution numerators
+  std::vector<Integer> z_;        // m, by step: solution numerators (kept for SolutionValue)
+  std::vector<Integer> c_;        // m, by step: SolveTransposed's right-hand side
   std::vector<Integer> g_, w_;    // m, by step: transposed chain solves
   std::vector<Integer> y_;        // m, by row: last SolveTransposed, y_row = y_[row]/y_den_[block]
   std::vector<Integer> y_den_;    // per block (> 0)
@@ -167,6 +180,9 @@ class FractionFreeLu {
   std::vector<Index> pattern_start_, pattern_row_;  // nonzero rows of b by basis position
   std::vector<Index> count_, order_, parent_, size_, root_block_;
   std::vector<Index> col_block_;   // by basis position: its block, −1 on the border
+  std::vector<Index> step_of_position_, chain_of_step_;
+  std::vector<Integer> chain_den_; // per chain: the denominator of the last solve's x (> 0)
+  std::vector<double> approx_value_, approx_y_;  // double images of A's columns and of y
   std::vector<Index> step_of_row_; // by row: the step it was pivoted at
   std::vector<Index> cursor_;      // per block: FindBlocks' fill positions
   std::vector<char> mark_;         // per block: ColumnTimesY's touched flags

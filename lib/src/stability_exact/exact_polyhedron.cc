@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lp_exact/basis_certifier.h"
 #include "lp_exact/gmpq_lp_traits.h"
 #include "stability_exact/exact_robust_lp.h"
 #include "polystance/geometry/gmpq_traits.h"
@@ -39,18 +40,18 @@ QVec3 ToExact(const Vec3& v) { return {Q(v.x()), Q(v.y()), Q(v.z())}; }
 class ExactSupportOracle {
  public:
   ExactSupportOracle(RobustModel model, const ExactPolyhedronOptions& options, ExactPolyhedron* stats)
-      : floating_(std::move(model)), options_(options), stats_(stats) {
+      : floating_(std::move(model)),
+        options_(options),
+        stats_(stats),
+        certifier_(BuildRobustLp<Q>(floating_.model(), RobustLpKind::kSupport)) {  // exact data (STB-011)
     const RobustModel& m = floating_.model();
     origin_ = ToExact(m.origin());
     length_ = Q(m.length_scale());
     QSimplex::Options so;
     so.max_iterations = options.max_exact_iterations;
     so.report_reduced_costs = false;  // an answer reads x and the basis only (LP-017)
-    exact_options_ = so;
-    attempt_options_ = so;
-    attempt_options_.max_iterations = std::min(so.max_iterations, 1);
     exact_.set_options(so);
-    exact_.Load(BuildRobustLp<Q>(m, RobustLpKind::kSupport));  // exact data (STB-011)
+    exact_.Load(certifier_.problem());
     objective_ = QSimplex::Vector::Zero(exact_.problem().cols());
     if (options.precision_boost && options.support_path == ExactSupportPath::kCertified) {
       // EXP-006: the support LP built in long double (STB-011: closer to the exact data than the
@@ -76,23 +77,11 @@ class ExactSupportOracle {
       const LpBasis* basis = &floating_.last_support_summary().basis;
       if ((floating.status == LpStatus::kOptimal || floating.status == LpStatus::kInfeasible) && !basis->empty()) {
         from_optimal_basis = floating.status == LpStatus::kOptimal;
-        // EXP-007: a double optimal basis is tried exactly first (most are exactly optimal), with
-        // one pivot allowed; the boost runs only when that attempt does not certify it.
-        if (options_.precision_boost && from_optimal_basis) {
-          const auto t3 = Clock::now();
-          exact_.SetBasis(*basis);
-          exact_.set_options(attempt_options_);
-          exact_.Solve(&summary_);
-          exact_.set_options(exact_options_);
-          stats_->exact_lp_ms += MillisecondsSince(t3);
-          stats_->exact_iterations += summary_.iterations;
-          if (summary_.status != LpStatus::kIterationLimit) {  // a verdict: certified, or after one pivot
-            const bool certified =
-                summary_.status == LpStatus::kOptimal && summary_.iterations == 0 && summary_.basis_repairs == 0;
-            ++(certified ? stats_->certified_queries : stats_->fallback_queries);
-            return Answer(d);
-          }
-        }
+        // EXP-007: a double optimal basis is certified exactly first (most are exactly optimal,
+        // LPX-017); the boost runs only when it is not.
+        certifier_.SetObjective(objective_);
+        SupportAnswer<Q> answer;
+        if (from_optimal_basis && Certified(*basis, d, &answer)) return answer;
         if (options_.precision_boost) {
           // EXP-006: long double from the double basis; its basis when it ends with a verdict.
           for (int axis = 0; axis < 3; ++axis) boost_objective_[axis] = -static_cast<long double>(rounded[axis]);
@@ -107,6 +96,7 @@ class ExactSupportOracle {
               !boost_summary_.basis.empty()) {
             basis = &boost_summary_.basis;
             from_optimal_basis = boost_summary_.status == LpStatus::kOptimal;
+            if (from_optimal_basis && Certified(*basis, d, &answer)) return answer;
           }
         }
         exact_.SetBasis(*basis);
@@ -132,6 +122,20 @@ class ExactSupportOracle {
   }
 
  private:
+  // EXP-007: when `basis` is exactly optimal (LPX-017), its exact vertex as the answer.
+  bool Certified(const LpBasis& basis, const QVec3& d, SupportAnswer<Q>* answer) {
+    const auto start = Clock::now();
+    const bool certified = certifier_.Certify(basis);
+    if (certified) {
+      answer->status = SupportStatus::kOptimal;
+      for (int axis = 0; axis < 3; ++axis) answer->point[axis] = origin_[axis] + length_ * certifier_.Value(axis);
+      answer->value = geometry::Dot(d, answer->point);
+      ++stats_->certified_queries;
+    }
+    stats_->exact_lp_ms += MillisecondsSince(start);
+    return certified;
+  }
+
   // The answer of the exact simplex's last solve (summary_).
   SupportAnswer<Q> Answer(const QVec3& d) const {
     SupportAnswer<Q> answer;
@@ -151,7 +155,7 @@ class ExactSupportOracle {
   ExactPolyhedronOptions options_;
   ExactPolyhedron* stats_;
   QSimplex exact_;
-  QSimplex::Options exact_options_, attempt_options_;  // the attempt of EXP-007: at most one pivot
+  internal::BasisCertifier certifier_;  // EXP-007: the double basis, certified without the simplex
   QSimplex::Vector objective_;
   QSimplex::Summary summary_;
   LSimplex boost_;  // precision_boost: the support LP in long double (EXP-006)
