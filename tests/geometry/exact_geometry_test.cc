@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <utility>
 
 #include "polystance/geometry/convex_hull_3.h"
 #include "polystance/geometry/double_description.h"
@@ -137,6 +140,101 @@ TEST(ExactGeometry, GEO_021_DecidesWhatDoubleCannot) {
   EXPECT_EQ(thin.Build({{Q(0), Q(0), Q(0)}, {Q(1), Q(0), Q(0)}, {Q(0), Q(1), Q(0)},
                         {Q(1), Q(1), Q(0)}}),
             HullStatus::kDegenerate);
+}
+
+// The vertices of {x : n_kᵀx ≤ b_k} by brute force: every triple of planes meeting in one point
+// that satisfies all halfspaces, sorted and without repeats.
+std::vector<Vec3T<Q>> BruteForceVertices(const std::vector<std::pair<Vec3T<Q>, Q>>& h) {
+  std::vector<Vec3T<Q>> out;
+  const std::size_t n = h.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const Vec3T<Q>&a = h[i].first, &b = h[j].first, &c = h[k].first;
+        const Q det = Dot(a, Cross(b, c));
+        if (det == Q(0)) continue;
+        // Cramer: x = (b_i (b × c) + b_j (c × a) + b_k (a × b)) / det.
+        const Vec3T<Q> x = (h[i].second * Cross(b, c) + h[j].second * Cross(c, a) + h[k].second * Cross(a, b)) / det;
+        bool inside = true;
+        for (const auto& [normal, offset] : h) inside = inside && !(offset < Dot(normal, x));
+        if (inside) out.push_back(x);
+      }
+  auto less = [](const Vec3T<Q>& p, const Vec3T<Q>& q) {
+    for (int k = 0; k < 3; ++k) {
+      if (p[k] < q[k]) return true;
+      if (q[k] < p[k]) return false;
+    }
+    return false;
+  };
+  std::sort(out.begin(), out.end(), less);
+  out.erase(std::unique(out.begin(), out.end(), [](const Vec3T<Q>& p, const Vec3T<Q>& q) { return p == q; }), out.end());
+  return out;
+}
+
+TEST(ExactGeometry, GEO_023_FilteredCutSignsAreExactOnDegenerateCuts) {
+  // Cuts through existing vertices (slack exactly 0), 10⁻³⁰ beyond or short of them (the double
+  // filter cannot tell), and generic ones: the result must be the exact polytope of all
+  // halfspaces, vertex for vertex.
+  const Q tiny = Q(1) / Q(1000000000) / Q(1000000000) / Q(1000000000) / Q(1000);
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> small(-3, 3);
+  int compared = 0, emptied = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    OuterPolytope3<Q> o({Q(0), Q(0), Q(0)}, {Q(1), Q(1), Q(1)});
+    std::vector<std::pair<Vec3T<Q>, Q>> halfspaces;
+    for (int axis = 0; axis < 3; ++axis) {
+      Vec3T<Q> lo, hi;
+      lo[axis] = Q(-1);
+      hi[axis] = Q(1);
+      halfspaces.push_back({lo, Q(0)});
+      halfspaces.push_back({hi, Q(1)});
+    }
+    int degenerate = 0;
+    for (int cut = 0; cut < 10 && !o.empty(); ++cut) {
+      Vec3T<Q> n{Q(small(rng)), Q(small(rng)), Q(small(rng))};
+      if (n == Vec3T<Q>()) n[0] = Q(1);
+      const auto& vs = o.vertices();
+      const Vec3T<Q>& v = vs[static_cast<std::size_t>(rng() % vs.size())];
+      Vec3T<Q> center;
+      for (const auto& w : vs) center = center + w;
+      center = center / Q(static_cast<int>(vs.size()));
+      if (Dot(n, center) == Dot(n, v)) continue;
+      if (Dot(n, v) < Dot(n, center)) n = Q(-1) * n;  // the centroid stays inside
+      Q offset = Dot(n, v);  // through v
+      const int kind = cut % 4;
+      if (kind == 1) offset = offset + tiny;
+      if (kind == 2) offset = offset - tiny;
+      if (kind == 3) offset = offset - Q(1, 7);
+      degenerate += kind < 3 ? 1 : 0;
+      o.Cut(n, offset);
+      halfspaces.push_back({n, offset});
+    }
+    const std::vector<Vec3T<Q>> want = BruteForceVertices(halfspaces);
+    if (o.empty()) {
+      // Empty or flat (GEO-009): then the exact set has no four affinely independent vertices.
+      bool solid = false;
+      for (std::size_t a = 1; a < want.size() && !solid; ++a)
+        for (std::size_t b = a + 1; b < want.size() && !solid; ++b)
+          for (std::size_t c = b + 1; c < want.size() && !solid; ++c)
+            solid = Dot(want[a] - want[0], Cross(want[b] - want[0], want[c] - want[0])) != Q(0);
+      EXPECT_FALSE(solid) << "trial " << trial << ": emptied a solid polytope";
+      ++emptied;
+      continue;
+    }
+    ++compared;
+    std::vector<Vec3T<Q>> got = o.vertices();
+    std::sort(got.begin(), got.end(), [](const Vec3T<Q>& p, const Vec3T<Q>& q) {
+      for (int k = 0; k < 3; ++k) {
+        if (p[k] < q[k]) return true;
+        if (q[k] < p[k]) return false;
+      }
+      return false;
+    });
+    ASSERT_EQ(got.size(), want.size()) << "trial " << trial;
+    for (std::size_t k = 0; k < got.size(); ++k) EXPECT_TRUE(got[k] == want[k]) << "trial " << trial << " vertex " << k;
+    EXPECT_GT(degenerate, 0);
+  }
+  EXPECT_GE(compared, 6) << emptied << " trials ended flat";
 }
 
 TEST(ExactGeometry, GEO_021_GEO_012_ExactSupportGap) {

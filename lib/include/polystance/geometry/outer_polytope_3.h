@@ -10,6 +10,7 @@
 /// a vertex with |s| ≤ τ is on the cut plane (kept, and the new facet goes through it).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -115,6 +116,45 @@ class OuterPolytope3 {
   void ForEachFace(Visit&& visit) const;
   // Workspace reused across cuts.
   std::vector<T> slack_;
+  std::vector<signed char> side_;  // per vertex: sign of its slack beyond τ (−1 inside, 0 on, 1 out)
+  // Exact types (GEO-022): the vertices' double images, whether they are usable by the filter
+  // (every coordinate 0 exactly or of magnitude in [1e−150, 1e150]), and which slacks are formed.
+  std::vector<std::array<double, 3>> approx_;
+  std::vector<char> approx_ok_, known_;
+  // |x − x̃| ≤ 2⁻⁵²|x̃| with x̃ the double image (mpq_get_d truncates), x̃ = 0 only for x = 0, and
+  // no under- or overflow in the filter's products.
+  static bool Filterable(const T& x, double image) {
+    const double a = std::abs(image);
+    if (a == 0.0) return x == T(0);
+    return a >= 1e-150 && a <= 1e150;
+  }
+  void PushApprox(const Point& p) {
+    std::array<double, 3> a{};
+    bool ok = true;
+    for (int k = 0; k < 3; ++k) {
+      a[static_cast<std::size_t>(k)] = NumberTraits<T>::ToDouble(p[k]);
+      ok = ok && Filterable(p[k], a[static_cast<std::size_t>(k)]);
+    }
+    approx_.push_back(a);
+    approx_ok_.push_back(ok ? 1 : 0);
+  }
+  // sign(nᵀv − b) from the double images (plane = ñ, b̃): with every input within 2⁻⁵² relative
+  // of its image, each product ñ_i ṽ_i is within (2·2⁻⁵² + 2⁻¹⁰⁴)|ñ_i ṽ_i| of n_i v_i, b̃ within
+  // 2⁻⁵²|b̃| of b, and the double evaluation of the 4-term sum adds ≤ γ₄(Σ|ñ_i ṽ_i| + |b̃|),
+  // γ₄ < 4.5·2⁻⁵³: the total is below 1e−15·(Σ|ñ_i ṽ_i| + |b̃|) (the magnitudes computed within
+  // 1 + 1e−15). Returns 2 when the estimate is within twice that bound.
+  static int FilteredSign(const std::array<double, 4>& plane, const std::array<double, 3>& v) {
+    double s = -plane[3], magnitude = std::abs(plane[3]);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double t = plane[k] * v[k];
+      s += t;
+      magnitude += std::abs(t);
+    }
+    const double bound = 2e-15 * magnitude + 1e-290;
+    if (s > bound) return 1;
+    if (s < -bound) return -1;
+    return 2;
+  }
   std::vector<Point> new_vertices_;
   std::vector<std::vector<std::uint64_t>> new_incidence_;
   std::vector<int> count_;
@@ -180,6 +220,7 @@ OuterPolytope3<T>::OuterPolytope3(const Point& box_min, const Point& box_max,
       inc.push_back(static_cast<std::uint64_t>(2 * axis + (upper ? 1 : 0)));
     }
     vertices_.push_back(v);
+    if constexpr (NumberTraits<T>::kExact) PushApprox(v);
     incidence_.push_back(inc);  // ascending: axis-major ids
   }
   vertex_count_.assign(6, 4);
@@ -223,7 +264,42 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   if (vertices_.empty()) return result;
   const std::size_t nv = vertices_.size();
   slack_.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) slack_[v] = Dot(normal, vertices_[v]) - offset;
+  // s_v = nᵀv − b. A double has them all; an exact type takes the sign from a double filter
+  // (GEO-022) and forms the exact s_v only where the filter cannot tell or a new vertex needs it.
+  side_.resize(nv);
+  [[maybe_unused]] std::array<double, 4> plane{};
+  [[maybe_unused]] bool filter = false;
+  if constexpr (NumberTraits<T>::kExact) {
+    known_.assign(nv, 0);
+    filter = true;
+    for (int k = 0; k < 3; ++k) {
+      plane[static_cast<std::size_t>(k)] = NumberTraits<T>::ToDouble(normal[k]);
+      filter = filter && Filterable(normal[k], plane[static_cast<std::size_t>(k)]);
+    }
+    plane[3] = NumberTraits<T>::ToDouble(offset);
+    filter = filter && Filterable(offset, plane[3]);
+  } else {
+    for (std::size_t v = 0; v < nv; ++v) slack_[v] = Dot(normal, vertices_[v]) - offset;
+  }
+  auto slack = [&](std::size_t v) -> const T& {
+    if constexpr (NumberTraits<T>::kExact) {
+      if (!known_[v]) {
+        slack_[v] = Dot(normal, vertices_[v]) - offset;
+        known_[v] = 1;
+      }
+    }
+    return slack_[v];
+  };
+  if constexpr (NumberTraits<T>::kExact) {
+    for (std::size_t v = 0; v < nv; ++v) {
+      int sign = filter && approx_ok_[v] ? FilteredSign(plane, approx_[v]) : 2;
+      if (sign == 2) {
+        const T& sv = slack(v);
+        sign = T(0) < sv ? 1 : (sv < T(0) ? -1 : 0);
+      }
+      side_[v] = static_cast<signed char>(sign);
+    }
+  }
   // Classify with τ; but if ≥ 3 vertices of one facet F come out "on" the plane, the plane would
   // share a 2D region with F and the rule "adjacent iff ≥ 2 common facets" would break. Such a
   // plane is within τ of F's plane over F yet cuts elsewhere (it is slightly tilted), so decide
@@ -234,11 +310,10 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   for (int attempt = 0; attempt < 2; ++attempt) {
     n_out = n_in = 0;
     for (std::size_t v = 0; v < nv; ++v) {
-      if (tol < slack_[v]) {
-        ++n_out;
-      } else if (slack_[v] < -tol) {
-        ++n_in;
-      }
+      if constexpr (!NumberTraits<T>::kExact)
+        side_[v] = static_cast<signed char>(tol < slack_[v] ? 1 : (slack_[v] < -tol ? -1 : 0));
+      n_out += side_[v] > 0 ? 1 : 0;
+      n_in += side_[v] < 0 ? 1 : 0;
     }
     if (n_out == 0) {
       result.status = CutStatus::kRedundant;
@@ -246,6 +321,8 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
     }
     if (n_in == 0) {
       vertices_.clear();
+      approx_.clear();
+      approx_ok_.clear();
       incidence_.clear();
       mask_.clear();
       halfspaces_.clear();
@@ -255,7 +332,7 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
     count_.assign(halfspaces_.size(), 0);
     bool coplanar_face = false;
     for (std::size_t v = 0; v < nv && !coplanar_face; ++v) {
-      if (tol < slack_[v] || slack_[v] < -tol) continue;
+      if (side_[v] != 0) continue;
       for (std::uint64_t f : incidence_[v]) coplanar_face |= ++count_[FindHalfspace(f)] >= 3;
     }
     if (!coplanar_face) break;
@@ -272,7 +349,7 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   // not meet shares no facet, and only the survivors merge their incidence lists.
   beyond_.clear();
   for (std::size_t v = 0; v < nv; ++v)
-    if (tol < slack_[v]) beyond_.push_back(v);
+    if (side_[v] > 0) beyond_.push_back(v);
   if (++stamp_now_ == 0) {
     std::fill(stamp_.begin(), stamp_.end(), 0u);
     stamp_now_ = 1;
@@ -285,7 +362,7 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   new_vertices_.clear();
   std::size_t added = 0;
   for (std::size_t u = 0; u < nv; ++u) {
-    if (!(slack_[u] < -tol)) continue;
+    if (!(side_[u] < 0)) continue;
     int marked = 0;
     for (std::uint64_t f : incidence_[u]) marked += stamp_[f] == stamp_now_ ? 1 : 0;
     if (marked < 2) continue;
@@ -294,7 +371,7 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
       if ((mu & mask_[w]) == 0) continue;
       if (SharedCount(incidence_[u], incidence_[w]) < 2) continue;
       // x = u + t (w − u) with t = s_u / (s_u − s_w) ∈ (0, 1): the point of the edge on the plane.
-      const T t = slack_[u] / (slack_[u] - slack_[w]);
+      const T t = slack(u) / (slack(u) - slack(w));
       new_vertices_.push_back(vertices_[u] + t * (vertices_[w] - vertices_[u]));
       if (added == new_incidence_.size()) new_incidence_.push_back(TakeSpare());
       std::vector<std::uint64_t>& inc = new_incidence_[added++];
@@ -316,7 +393,7 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   };
   bool refused = false;
   for (std::size_t v = 0; v < nv && !refused; ++v)
-    if (!(tol < slack_[v]) && !(slack_[v] < -tol)) refused = crowded(incidence_[v], incidence_[v].size());
+    if (side_[v] == 0) refused = crowded(incidence_[v], incidence_[v].size());
   for (std::size_t k = 0; k < added && !refused; ++k) refused = crowded(new_incidence_[k], new_incidence_[k].size() - 1);
   if (refused) {
     result.status = CutStatus::kNumericalFailure;
@@ -345,13 +422,17 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   touched_.push_back(id);
   std::size_t kept = 0;
   for (std::size_t v = 0; v < nv; ++v) {
-    if (tol < slack_[v]) continue;
+    if (side_[v] > 0) continue;
     if (kept != v) {
       vertices_[kept] = vertices_[v];
+      if constexpr (NumberTraits<T>::kExact) {
+        approx_[kept] = approx_[v];
+        approx_ok_[kept] = approx_ok_[v];
+      }
       incidence_[kept].swap(incidence_[v]);
       mask_[kept] = mask_[v];
     }
-    if (!(slack_[v] < -tol)) {  // on the plane
+    if (side_[v] == 0) {  // on the plane
       incidence_[kept].push_back(id);
       mask_[kept] |= MaskOf(id);
       ++vertex_count_[id];
@@ -360,9 +441,14 @@ CutResult OuterPolytope3<T>::Cut(const Point& normal_in, const T& offset_in, std
   }
   vertices_.resize(kept);
   mask_.resize(kept);
+  if constexpr (NumberTraits<T>::kExact) {
+    approx_.resize(kept);
+    approx_ok_.resize(kept);
+  }
   while (incidence_.size() < kept + added) incidence_.push_back(TakeSpare());
   for (std::size_t k = 0; k < added; ++k) {
     vertices_.push_back(new_vertices_[k]);
+    if constexpr (NumberTraits<T>::kExact) PushApprox(new_vertices_[k]);
     incidence_[kept + k].swap(new_incidence_[k]);
     mask_.push_back(MaskOf(incidence_[kept + k]));
     for (std::uint64_t f : incidence_[kept + k]) ++vertex_count_[f];
@@ -547,6 +633,8 @@ void OuterPolytope3<T>::Reset(const Point& box_min, const Point& box_max) {
   const OuterPolytope3 fresh(box_min, box_max, options_);
   // assign, not swap: the storage of this object's vectors is what is kept.
   vertices_.assign(fresh.vertices_.begin(), fresh.vertices_.end());
+  approx_.assign(fresh.approx_.begin(), fresh.approx_.end());
+  approx_ok_.assign(fresh.approx_ok_.begin(), fresh.approx_ok_.end());
   mask_.assign(fresh.mask_.begin(), fresh.mask_.end());
   halfspaces_.assign(fresh.halfspaces_.begin(), fresh.halfspaces_.end());
   index_of_id_.assign(fresh.index_of_id_.begin(), fresh.index_of_id_.end());
