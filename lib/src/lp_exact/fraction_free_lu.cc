@@ -41,6 +41,8 @@ void FractionFreeLu::Reserve(Index m) {
   pattern_row_.assign(n * n, 0);
   chain_den_.resize(n1 + 1);
   approx_y_.assign(n1, 0.0);
+  stamp_.assign(n1, 0);
+  greedy_.assign(n1, 0);
   for (auto* v : {&count_, &order_, &parent_, &size_, &root_block_, &col_block_, &step_of_row_, &cursor_, &ecol_,
                   &step_of_position_, &chain_of_step_,
                   &prow_, &level_, &glevel_, &block_of_row_, &touched_})
@@ -68,9 +70,9 @@ void FractionFreeLu::Eliminate(mpz_ptr x, mpz_srcptr l, mpz_srcptr source, mpz_s
   if (divisor) mpz_divexact(x, x, divisor);
 }
 
-// The border: the k densest columns, k ∈ [0, min(8, m/4)] minimizing the elimination cost model
-// Σ_j r_j²(r_j + k) + k³ over the components j of the other columns (union-find on rows, columns
-// added from the sparsest, so the components of every k come out of one pass).
+// The border: k ∈ [0, min(8, m/4)] of the min(16, m/2) densest columns, minimizing the elimination
+// cost model Σ_j r_j²(r_j + k) + m·k³ over the components j of the other columns (union-find on
+// rows; columns are added back in an order, so the components of every k come from one pass).
 FractionFreeLu::Index FractionFreeLu::FindBlocks(const QMatrix& b) {
   const Index m = m_;
   Index nnz = 0;
@@ -107,26 +109,69 @@ FractionFreeLu::Index FractionFreeLu::FindBlocks(const QMatrix& b) {
     for (Index i = 0; i < m; ++i) parent_[Sz(i)] = i;
   };
   const Index max_border = m >= 8 ? std::min<Index>(8, m / 4) : 0;
+  const Index candidates = m >= 8 ? std::min<Index>(16, m / 2) : 0;
   Index border = 0;
   double best = std::numeric_limits<double>::infinity();
-  reset();
-  for (Index idx = m - 1; idx >= 0; --idx) {
-    unite(order_[Sz(idx)]);
-    if (idx > max_border) continue;
-    // Columns order_[idx…m) joined: the border would be order_[0…idx).
+  // The cost model with the current components and a border of k columns.
+  auto consider = [&](Index k_border) {
     for (Index i = 0; i < m; ++i) size_[Sz(i)] = 0;
     for (Index i = 0; i < m; ++i) ++size_[Sz(find(i))];
-    const double k = static_cast<double>(idx);
-    double cost = k * k * k;
+    const double k = static_cast<double>(k_border);
+    double cost = static_cast<double>(m) * k * k * k;  // the Schur rows carry whole blocks' minors
     for (Index i = 0; i < m; ++i)
       if (size_[Sz(i)] > 0) {
         const double r = static_cast<double>(size_[Sz(i)]);
         cost += r * r * (r + k);
       }
-    if (cost <= best) {  // ties: the smaller border (visited later)
+    if (cost <= best) {  // ties: the smaller border (considered later)
       best = cost;
-      border = idx;
+      border = k_border;
     }
+  };
+  // Two orders of the candidates (the densest columns), the border of k being order_[0…k):
+  // (a) by nonzeros, and (b) greedy — all others joined, the candidates are added back one by one,
+  // each time the one touching the fewest current components (a column inside a block touches one,
+  // a border column several: c' in the robust LP even when zeros make generators denser than it),
+  // so what is left out is the most linking. The cheaper of the two by the cost model is kept.
+  reset();
+  for (Index idx = m - 1; idx >= 0; --idx) {
+    unite(order_[Sz(idx)]);
+    if (idx <= max_border) consider(idx);
+  }
+  const Index border_a = border;
+  const double best_a = best;
+  for (Index c = 0; c < m; ++c) greedy_[Sz(c)] = order_[Sz(c)];
+  best = std::numeric_limits<double>::infinity();
+  reset();
+  for (Index idx = candidates; idx < m; ++idx) unite(greedy_[Sz(idx)]);
+  Index stamp = 0;
+  for (Index left = candidates; left > 0; --left) {
+    if (left <= max_border) consider(left);
+    Index pick = 0, fewest = m + 1;
+    for (Index c = 0; c < left; ++c) {
+      const Index position = greedy_[Sz(c)];
+      ++stamp;
+      Index touched = 0;
+      for (Index p = pattern_start_[Sz(position)]; p < pattern_start_[Sz(position) + 1]; ++p) {
+        const Index root = find(pattern_row_[Sz(p)]);
+        if (stamp_[Sz(root)] != stamp) {
+          stamp_[Sz(root)] = stamp;
+          ++touched;
+        }
+      }
+      if (touched <= fewest) {  // ties: the sparser (later)
+        fewest = touched;
+        pick = c;
+      }
+    }
+    std::swap(greedy_[Sz(pick)], greedy_[Sz(left - 1)]);
+    unite(greedy_[Sz(left - 1)]);
+  }
+  consider(0);
+  if (best < best_a) {
+    for (Index c = 0; c < m; ++c) order_[Sz(c)] = greedy_[Sz(c)];
+  } else {
+    border = border_a;
   }
   reset();
   for (Index idx = border; idx < m; ++idx) unite(order_[Sz(idx)]);

@@ -185,6 +185,8 @@ class FractionFreeLu {
   std::vector<double> approx_value_, approx_y_;  // double images of A's columns and of y
   std::vector<Index> step_of_row_; // by row: the step it was pivoted at
   std::vector<Index> cursor_;      // per block: FindBlocks' fill positions
+  std::vector<Index> stamp_;       // per row: FindBlocks' visit marks
+  std::vector<Index> greedy_;      // FindBlocks' second order of the columns
   std::vector<char> mark_;         // per block: ColumnTimesY's touched flags
   std::vector<Index> ecol_;        // elimination column s → basis position
   std::vector<Index> prow_;        // step s → pivot row; then the unpivoted rows
