@@ -153,8 +153,10 @@ TEST(ExactPolyhedron, EXP_005_ShortCoordinatesKeepTheExactBoundsAtLowerCost) {
 // within the other's outer, exactly). Where the support LPs' optima are unique (ridge) the results
 // are the same rationals; wall_push has ties (S has edges on the box floor that a query direction
 // can be orthogonal to), where the exact simplex proves whichever optimal vertex its basis gives
-// and the two runs go on from different points. On wall_push the boost saves exact pivots.
-TEST(ExactPolyhedron, EXP_006_PrecisionBoostGivesTheSameExactResultWithFewerExactPivots) {
+// and the two runs go on from different points. On wall_push the boost saves exact pivots, and
+// since a double basis is certified exactly before the boost runs (EXP-007), most queries there
+// skip the long double solve.
+TEST(ExactPolyhedron, EXP_006_EXP_007_PrecisionBoostGivesTheSameExactResultWithFewerExactPivots) {
   for (const char* name : {"ridge", "wall_push"}) {
     SCOPED_TRACE(name);
     const Scenario s = Sample(name);
@@ -165,6 +167,7 @@ TEST(ExactPolyhedron, EXP_006_PrecisionBoostGivesTheSameExactResultWithFewerExac
     ASSERT_EQ(a.status, ProjectionStatus::kOk) << a.message;
     ASSERT_EQ(b.status, ProjectionStatus::kOk) << b.message;
     EXPECT_EQ(a.boost_iterations, 0);
+    EXPECT_EQ(a.boost_queries, 0);
     EXPECT_EQ(a.boost_lp_ms, 0.0);
     EXPECT_GT(b.boost_lp_ms, 0.0);
     EXPECT_EQ(b.certified_queries + b.fallback_queries, b.support_queries);
@@ -184,29 +187,13 @@ TEST(ExactPolyhedron, EXP_006_PrecisionBoostGivesTheSameExactResultWithFewerExac
       // Measured behaviour (counts, not time): the double bases need exact pivots here.
       EXPECT_GT(a.fallback_queries, 0);
       EXPECT_LT(b.exact_iterations, a.exact_iterations);
+      // EXP-007: only the queries the certifier did not settle went through the boost (all would
+      // without it), and the boost certifies at least as many.
+      EXPECT_GT(b.boost_queries, 0);
+      EXPECT_LT(2 * b.boost_queries, b.support_queries);
+      EXPECT_GE(b.certified_queries, a.certified_queries);
     }
   }
-}
-
-TEST(ExactPolyhedron, EXP_007_ADoubleBasisIsTriedExactlyBeforeTheBoost) {
-  // wall_push at ε = 1e−2: most double bases are exactly optimal, so most queries skip the long
-  // double solve; the exact result bounds the same S as the run without the boost.
-  const Scenario s = Sample("wall_push");
-  ExactPolyhedronOptions off = Options(1e-2, ExactLoop::kFloatingCertified);
-  off.precision_boost = false;
-  const ExactPolyhedron a = ComputeExactPolyhedron(s, 0, off);
-  const ExactPolyhedron b = ComputeExactPolyhedron(s, 0, Options(1e-2, ExactLoop::kFloatingCertified));
-  ASSERT_EQ(a.status, ProjectionStatus::kOk) << a.message;
-  ASSERT_EQ(b.status, ProjectionStatus::kOk) << b.message;
-  EXPECT_EQ(a.boost_queries, 0);
-  EXPECT_GT(b.boost_queries, 0);
-  // Only the queries the attempt did not settle went through the boost (all do without EXP-007).
-  EXPECT_LT(2 * b.boost_queries, b.support_queries);
-  EXPECT_GE(b.certified_queries, a.certified_queries);
-  EXPECT_EQ(b.certified_queries + b.fallback_queries, b.support_queries);
-  std::string why;
-  EXPECT_TRUE(ExactlyWithin(a.inner, b.outer, &why)) << why;
-  EXPECT_TRUE(ExactlyWithin(b.inner, a.outer, &why)) << why;
 }
 
 TEST(ExactPolyhedron, EXP_004_OutcomesAndInputs) {
