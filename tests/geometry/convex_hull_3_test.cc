@@ -285,6 +285,29 @@ TEST(ConvexHull3, GEO_003_CoplanarFaceKeepsOnePlaneRegression) {
   }
 }
 
+// Regression (hv fuzzer, CI of 2026-12-21; fuzz/corpus/hv/regression_thin_hull_edge.bin): six
+// points on the planes y = 0 and y = 2⁻²⁹ ≈ 11τ. The initial tetrahedron is that thin, so its
+// edge p1p3 joins two facets at an angle ≈ 2·10⁻⁹: p2, 0.04 beyond the edge, is within τ of both
+// planes and was dropped "on the boundary"; the facet p1p3p4 added next left it 0.0106 = 6·10⁷ τ
+// outside. Build now re-offers every point not accepted that is outside at the end.
+TEST(ConvexHull3, GEO_003_ThinHullReoffersPointsLeftOutsideRegression) {
+  const double e = 0x1p-29, tiny = -0x1.8p-32;
+  const std::vector<Vec3d> pts = {{-0.375, e, 0.0}, {1.0000000105937943, e, e}, {e, 0.0, 1.0},
+                                  {-0.0625, 0.0, 1.0}, {1.0, 0.0, e},            {e, 0.0, tiny}};
+  Hull hull;
+  ASSERT_EQ(hull.Build(pts), HullStatus::kOk);
+  EXPECT_EQ(hull.numerical_failures(), 0);
+  EXPECT_EQ(hull.facets().size(), 2 * hull.Vertices().size() - 4);
+  // p2 is an extreme point of the exact hull: (0, 0, 1) lies 0.04 beyond the segment p3p4.
+  const auto vertices = hull.Vertices();
+  bool has_p2 = false;
+  for (int v : vertices) has_p2 |= hull.points()[v] == pts[2];
+  EXPECT_TRUE(has_p2);
+  for (const auto& f : hull.facets()) {
+    for (const auto& p : pts) EXPECT_LE(hull.SignedDistance(f, p), hull.tolerance());
+  }
+}
+
 TEST(ConvexHull3, GEO_004_RandomPointsMatchBruteForceFacets) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     std::vector<Vec3d> pts = RandomPointsInCube(25, seed);

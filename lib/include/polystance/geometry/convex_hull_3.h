@@ -108,7 +108,8 @@ class ConvexHull3 {
   PointLocation Locate(const Point& p) const;
 
   /// Insertions that returned kNumericalFailure since the last Build; after Build, the input
-  /// points it finally refused (each refused point is retried once after all the others).
+  /// points it finally refused (Build re-offers every point not accepted that is outside the hull
+  /// until a pass adds none; see GEO-003).
   int numerical_failures() const { return numerical_failures_; }
 
   HullStatus status() const { return status_; }
@@ -365,18 +366,35 @@ HullStatus ConvexHull3<T>::Build(const std::vector<Point>& points) {
   }
   interior_ = (points_[0] + points_[1] + points_[2] + points_[3]) / T(4);
   status_ = HullStatus::kOk;
-  std::vector<std::size_t> refused;
+  std::vector<std::size_t> pending;  // offered, not accepted: inside, on the boundary or refused
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i == idx[0] || i == idx[1] || i == idx[2] || i == idx[3]) continue;
     next_source_ = static_cast<std::int64_t>(i);
-    if (Insert(points[i]).outcome == InsertOutcome::kNumericalFailure) refused.push_back(i);
+    if (Insert(points[i]).outcome != InsertOutcome::kAdded) pending.push_back(i);
   }
-  // A point refused for lack of a consistent cone usually fits once the hull has grown: retry
-  // each once, in input order; numerical_failures() then counts the points finally refused.
-  numerical_failures_ = 0;
-  for (std::size_t i : refused) {
-    next_source_ = static_cast<std::int64_t>(i);
-    Insert(points[i]);
+  // Re-offer, in input order, every point not accepted that is now outside (beyond some facet by
+  // > τ), until a pass adds none. A point refused for lack of a consistent cone usually fits once
+  // the hull has grown. And a point found within τ of the planes of an earlier hull can lie far
+  // beyond it: near an edge whose two facets meet at a small angle θ (a hull thin as a few τ) the
+  // region within τ of both planes reaches ≈ τ/θ past the edge, and a facet created later across
+  // that edge leaves the point outside (regression: fuzz/corpus/hv/regression_thin_hull_edge.bin).
+  // A pass that continues has added a vertex, so there are at most n passes; numerical_failures()
+  // counts the points the last pass refused.
+  for (bool added = true; added;) {
+    added = false;
+    numerical_failures_ = 0;
+    std::size_t kept = 0;
+    for (std::size_t i : pending) {
+      if (Locate(points[i]) == PointLocation::kOutside) {
+        next_source_ = static_cast<std::int64_t>(i);
+        if (Insert(points[i]).outcome == InsertOutcome::kAdded) {
+          added = true;
+          continue;
+        }
+      }
+      pending[kept++] = i;
+    }
+    pending.resize(kept);
   }
   next_source_ = static_cast<std::int64_t>(points.size());
   return status_;
