@@ -11,6 +11,7 @@
 
 #include "cone_oracle/cone_parametrization.h"
 #include "polystance/stability/robust_lp.h"
+#include "polystance/testing/random_stances.h"
 #include "polystance/testing/scenario_builders.h"
 
 namespace polystance {
@@ -219,6 +220,10 @@ TEST(ExactConeOracle, ECO_004_BeyondTheFaceOrFarOutsideIsNotFound) {
     EXPECT_FALSE(v.found);
     EXPECT_EQ(v.starts_tried, ExactConeOptions::kMaxStarts);
     EXPECT_GT(v.newton_euler_residual, 1e-3);
+    // The phase-I rescue ran and stopped on its bound σ − ν/τ > 0 before its budget (ECO-007).
+    EXPECT_FALSE(v.feasible_start);
+    EXPECT_GT(v.feasibility_steps, 0);
+    EXPECT_LT(v.feasibility_steps, ExactConeOptions{}.feasibility_iterations);
   }
 }
 
@@ -232,6 +237,7 @@ TEST(ExactConeOracle, ECO_002_NotFoundIsNotAProofOfNonRobustness) {
   starved.starts = 1;
   starved.escapes = 0;
   starved.centering_iterations = 0;
+  starved.feasibility_iterations = 0;
   const ExactConeResult poor = FindExactConeForces(model, c, starved);
   EXPECT_EQ(poor.status, ExactConeStatus::kNotFound);
   EXPECT_LE(poor.iterations, 4);  // one per vertex
@@ -265,7 +271,10 @@ TEST(ExactConeOracle, ECO_003_DeterministicStartsAndBudget) {
       for (const auto& v : first.vertices) {
         EXPECT_GE(v.starts_tried, 1);
         EXPECT_LE(v.starts_tried, ExactConeOptions::kMaxStarts);
-        EXPECT_LE(v.iterations, v.starts_tried * (1 + oracle.options().escapes) * oracle.options().max_iterations);
+        // The phase-I rescue (ECO-007), when it ran, adds one more Levenberg–Marquardt run.
+        EXPECT_LE(v.iterations, (v.starts_tried * (1 + oracle.options().escapes) + (v.feasible_start ? 1 : 0)) *
+                                    oracle.options().max_iterations);
+        EXPECT_LE(v.feasibility_steps, oracle.options().feasibility_iterations);
         iterations += v.iterations;
       }
       EXPECT_EQ(iterations, first.iterations);
@@ -305,6 +314,33 @@ TEST(ExactConeOracle, ECO_005_ExactConesAdmitWhatTheLinearizedDoNot) {
   ExpectNotFound(steep_model, on_line, FindExactConeForces(steep_model, on_line));
 }
 
+// ECO-007 regression (cone_oracle_prop at a random seed, 2026-12-21): random set 593242133 of
+// RandomStanceScenario, a CoM 1 mm inside a vertex of the prism polyhedron, 0.8 m beside the
+// contacts and at their feet. Balancing a = (0.36, 0, 0) needs internal forces ≈ 7× the weight
+// between opposed contacts, inside a feasible set thin in most directions. Every start's centring
+// stalled at the cones' boundary (steps halved to 1e−6) and Levenberg–Marquardt then stopped at a
+// residual 1.4e−4, even with 10× the budgets. The phase-I barrier keeps A f = b and finds forces
+// strictly inside (σ ≈ −9e−4 F) in ≈ 50 Newton steps.
+TEST(ExactConeOracle, ECO_005_ECO_007_PhaseOneFindsForcesWhereEveryStartStalledRegression) {
+  std::mt19937 rng(593242133);
+  const Scenario s = testing::RandomStanceScenario(rng);
+  const RobustModel model(s, s.stances[0]);
+  const Vec3 c(-0.30979710259609861, -1.0436049041966977, 0.00051450172589074562);
+  ASSERT_TRUE(IsRobust(s.stances[0], s, c, false).robust);  // linearized ⊆ exact: forces exist
+  const ExactConeResult r = FindExactConeForces(model, c);
+  ExpectFound(model, c, r);
+  EXPECT_TRUE(r.vertices[0].feasible_start);
+  EXPECT_GT(r.vertices[0].feasibility_steps, 0);
+  EXPECT_LE(r.vertices[0].feasibility_steps, ExactConeOptions{}.feasibility_iterations);
+  // Without the rescue the starts alone miss vertex 0.
+  ExactConeOptions starts_only;
+  starts_only.feasibility_iterations = 0;
+  const ExactConeResult missed = FindExactConeForces(model, c, starts_only);
+  ExpectNotFound(model, c, missed);
+  EXPECT_NE(missed.message.find("vertex 0"), std::string::npos) << missed.message;
+  EXPECT_EQ(missed.vertices[0].feasibility_steps, 0);
+}
+
 // ECO-006: invalid input names its field; invalid options are a status; the constructor throws.
 TEST(ExactConeOracle, ECO_006_BadInputNamesTheField) {
   const Scenario s = testing::Sample("flat_square");
@@ -336,6 +372,7 @@ TEST(ExactConeOracle, ECO_006_BadInputNamesTheField) {
   add("options.escapes", [](ExactConeOptions& o) { o.escapes = -1; });
   add("options.centering_iterations", [](ExactConeOptions& o) { o.centering_iterations = -1; });
   add("options.escape_iterations", [](ExactConeOptions& o) { o.escape_iterations = 0; });
+  add("options.feasibility_iterations", [](ExactConeOptions& o) { o.feasibility_iterations = -1; });
   add("options.residual_tolerance", [](ExactConeOptions& o) { o.residual_tolerance = 0.0; });
   add("options.residual_tolerance", [nan](ExactConeOptions& o) { o.residual_tolerance = nan; });
   add("options.cone_tolerance", [](ExactConeOptions& o) { o.cone_tolerance = -1e-12; });

@@ -99,6 +99,7 @@ bool ExactConeOptions::Validate(std::string* why) const {
   if (centering_iterations < 0) return fail("options.centering_iterations: must be >= 0");
   if (escapes < 0) return fail("options.escapes: must be >= 0");
   if (escape_iterations < 1) return fail("options.escape_iterations: must be >= 1");
+  if (feasibility_iterations < 0) return fail("options.feasibility_iterations: must be >= 0");
   if (!(residual_tolerance > 0.0) || !std::isfinite(residual_tolerance))
     return fail("options.residual_tolerance: must be a finite number > 0");
   if (!(cone_tolerance > 0.0) || !std::isfinite(cone_tolerance))
@@ -125,6 +126,13 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
   double lipschitz = 1.0;  // λ_max(A Aᵀ) of the normalized Newton–Euler map
   std::vector<Eigen::Matrix<double, 6, 3>> local_maps;  // A_i = (R_i; [arm_i]× R_i)/F, μ = 0: tangential columns 0
   std::vector<Vec3> step;                               // Center's Newton step per point
+  // PhaseOne's data (ECO-007): M = (A_1 … A_P)·F, the normalized Newton–Euler map of the local
+  // forces; its complete orthogonal decomposition and a basis of its null space, both fixed per
+  // stance; the iterate, its step and the reduced Newton system, sized once.
+  Eigen::MatrixXd phase_map, null_basis, phase_hessian, reduced_hessian, reduced_coupling;
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> phase_decomposition;
+  Eigen::VectorXd phase_z, phase_trial, phase_gradient, reduced_gradient, reduced_step, phase_dz;
+  Eigen::LDLT<Eigen::MatrixXd> reduced_ldlt;
   NewtonEulerCost cost;
   ceres::Problem problem;
   ceres::Solver::Options solver;
@@ -168,6 +176,29 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
       local_maps.push_back(a);
     }
     if (!points.empty()) lipschitz = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(gram).eigenvalues().maxCoeff();
+    const Eigen::Index forces = static_cast<Eigen::Index>(3 * points.size());
+    phase_map.setZero(6, forces);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      phase_map.block<6, 3>(0, static_cast<Eigen::Index>(3 * i)) = local_maps[i] * model.force_scale();
+    if (forces > 0) {
+      phase_decomposition.compute(phase_map);
+      // Null space of M: the last columns of Q in the QR of Mᵀ with column pivoting, past its rank.
+      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(phase_map.transpose());
+      const Eigen::Index rank = qr.rank();
+      const Eigen::MatrixXd q = qr.householderQ();
+      null_basis = q.rightCols(forces - rank);
+    }
+    const Eigen::Index reduced = null_basis.cols() + 1;
+    phase_hessian.setZero(forces + 1, forces + 1);
+    reduced_hessian.setZero(reduced, reduced);
+    reduced_coupling.setZero(forces, reduced);
+    phase_z.setZero(forces + 1);
+    phase_trial.setZero(forces + 1);
+    phase_gradient.setZero(forces + 1);
+    phase_dz.setZero(forces + 1);
+    reduced_gradient.setZero(reduced);
+    reduced_step.setZero(reduced);
+    reduced_ldlt = Eigen::LDLT<Eigen::MatrixXd>(reduced);
     if (!points.empty()) problem.AddResidualBlock(&cost, nullptr, parameters.data());
     solver.linear_solver_type = ceres::DENSE_QR;
     solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -417,6 +448,148 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
     }
   }
 
+  // The phase-I barrier of ECO-007 at z = (z_1 … z_P, σ): z_i the local force of point i over F,
+  // σ a common shift of every constraint,
+  //   N − fmin/F + σ > 0,  fmax/F − N + σ > 0,  u = μN + σ > 0 and u² − ‖t‖² > 0,
+  // value τσ − Σ log(each); with `gradient`/`hessian` (dense, (3P + 1)²) their derivatives. False
+  // outside the domain. A point without friction keeps t = 0: unit curvature, no gradient there.
+  bool PhaseBarrier(const Eigen::VectorXd& z, double tau, double* value, Eigen::VectorXd* gradient,
+                    Eigen::MatrixXd* hessian) const {
+    const Eigen::Index sv = z.size() - 1;
+    const double shift = z[sv], unit = model.force_scale();
+    double phi = tau * shift;
+    if (gradient != nullptr) gradient->setZero(), (*gradient)[sv] = tau;
+    if (hessian != nullptr) hessian->setZero();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const PointData& p = points[i];
+      const Eigen::Index o = static_cast<Eigen::Index>(3 * i);
+      const double n = z[o + 2];
+      auto linear = [&](double slack, double dn) {  // −log(slack): ∂slack/∂N = dn, ∂slack/∂σ = 1
+        phi -= std::log(slack);
+        if (gradient != nullptr) (*gradient)[o + 2] -= dn / slack, (*gradient)[sv] -= 1.0 / slack;
+        if (hessian != nullptr) {
+          const double w = 1.0 / (slack * slack);
+          (*hessian)(o + 2, o + 2) += w * dn * dn;
+          (*hessian)(o + 2, sv) += w * dn;
+          (*hessian)(sv, o + 2) += w * dn;
+          (*hessian)(sv, sv) += w;
+        }
+      };
+      const double below = n - p.fmin / unit + shift;
+      if (!(below > 0.0)) return false;
+      linear(below, 1.0);
+      if (std::isfinite(p.range)) {
+        const double above = (p.fmin + p.range) / unit - n + shift;
+        if (!(above > 0.0)) return false;
+        linear(above, -1.0);
+      }
+      if (p.mu > 0.0) {
+        const double u = p.mu * n + shift;
+        const double q = u * u - z[o] * z[o] - z[o + 1] * z[o + 1];
+        if (!(u > 0.0) || !(q > 0.0)) return false;
+        phi -= std::log(q);
+        const Eigen::Index at[4] = {o, o + 1, o + 2, sv};
+        const double dq[4] = {-2.0 * z[o], -2.0 * z[o + 1], 2.0 * p.mu * u, 2.0 * u};  // ∇q
+        if (gradient != nullptr)
+          for (int a = 0; a < 4; ++a) (*gradient)[at[a]] -= dq[a] / q;
+        if (hessian != nullptr) {
+          // ∇²(−log q) = ∇q∇qᵀ/q² − ∇²q/q, ∇²q = diag(−2, −2) on t and 2(μ, 1)(μ, 1)ᵀ on (N, σ).
+          for (int a = 0; a < 4; ++a)
+            for (int b = 0; b < 4; ++b) (*hessian)(at[a], at[b]) += dq[a] * dq[b] / (q * q);
+          (*hessian)(o, o) += 2.0 / q;
+          (*hessian)(o + 1, o + 1) += 2.0 / q;
+          const double weight[2] = {p.mu, 1.0};
+          for (int a = 0; a < 2; ++a)
+            for (int b = 0; b < 2; ++b) (*hessian)(at[2 + a], at[2 + b]) -= 2.0 * weight[a] * weight[b] / q;
+        }
+      } else if (hessian != nullptr) {
+        (*hessian)(o, o) = 1.0;
+        (*hessian)(o + 1, o + 1) = 1.0;
+      }
+    }
+    *value = phi;
+    return true;
+  }
+
+  // ECO-007: a phase-I barrier method (Boyd & Vandenberghe §11.4) for forces strictly inside the
+  // cones with A f = b. From the current parameters' forces, projected onto M z = b (least norm),
+  // and σ₀ = 1 + their largest violation, it minimizes τσ + barrier over z = z₀ + Z y (Z a basis of
+  // M's null space, so the equations hold at every iterate), by damped Newton steps with
+  // backtracking (Armijo ¼, staying in the domain), τ ← 8τ after each centering. True, with the
+  // forces re-encoded (ECO-001), as soon as σ < 0: strictly feasible forces. False when the
+  // equations have no solution (the projection leaves a residual), when a centred iterate has
+  // σ − ν/τ > 0 (ν = Σ barrier parameters: then no σ ≤ 0 is feasible, up to rounding), or when
+  // the `budget` of Newton steps runs out. *steps counts the steps taken.
+  bool PhaseOne(int budget, int* steps) {
+    *steps = 0;
+    const Eigen::Index forces = phase_map.cols(), sv = forces;
+    if (forces == 0) return false;
+    const double unit = model.force_scale();
+    for (std::size_t i = 0; i < points.size(); ++i)
+      phase_z.segment<3>(static_cast<Eigen::Index>(3 * i)) = LocalForce(points[i], parameters.data() + 3 * i, nullptr) / unit;
+    Eigen::Matrix<double, 6, 1> target;
+    target << cost.force_target(), cost.moment_target();
+    target /= unit;
+    Eigen::Matrix<double, 6, 1> residual = target - phase_map * phase_z.head(forces);
+    phase_z.head(forces).noalias() += phase_decomposition.solve(residual);
+    residual = target - phase_map * phase_z.head(forces);
+    if (!(residual.lpNorm<Eigen::Infinity>() <= 1e-12 * (1.0 + target.lpNorm<Eigen::Infinity>()))) return false;
+    double shift = 0.0, nu = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const PointData& p = points[i];
+      const Eigen::Index o = static_cast<Eigen::Index>(3 * i);
+      shift = std::max(shift, p.fmin / unit - phase_z[o + 2]);
+      nu += 1.0;
+      if (std::isfinite(p.range)) shift = std::max(shift, phase_z[o + 2] - (p.fmin + p.range) / unit), nu += 1.0;
+      if (p.mu > 0.0) shift = std::max(shift, std::hypot(phase_z[o], phase_z[o + 1]) - p.mu * phase_z[o + 2]), nu += 2.0;
+    }
+    phase_z[sv] = shift + 1.0;
+    const Eigen::Index free = null_basis.cols();
+    for (double tau = 1.0; *steps < budget; tau *= 8.0) {
+      for (; *steps < budget; ++*steps) {
+        double value = 0.0;
+        if (!PhaseBarrier(phase_z, tau, &value, &phase_gradient, &phase_hessian)) return false;
+        // Reduced Newton system over (y, σ): W = (Z 0; 0 1), (Wᵀ H W) Δ = −Wᵀ g.
+        reduced_coupling.leftCols(free).noalias() = phase_hessian.topLeftCorner(forces, forces) * null_basis;
+        reduced_coupling.col(free) = phase_hessian.col(sv).head(forces);
+        reduced_hessian.topLeftCorner(free, free).noalias() = null_basis.transpose() * reduced_coupling.leftCols(free);
+        reduced_hessian.col(free).head(free).noalias() = null_basis.transpose() * reduced_coupling.col(free);
+        reduced_hessian.row(free).head(free) = reduced_hessian.col(free).head(free).transpose();
+        reduced_hessian(free, free) = phase_hessian(sv, sv);
+        reduced_gradient.head(free).noalias() = -(null_basis.transpose() * phase_gradient.head(forces));
+        reduced_gradient[free] = -phase_gradient[sv];
+        reduced_ldlt.compute(reduced_hessian);
+        reduced_step = reduced_ldlt.solve(reduced_gradient);
+        phase_dz.head(forces).noalias() = null_basis * reduced_step.head(free);
+        phase_dz[sv] = reduced_step[free];
+        const double decrement = reduced_gradient.dot(reduced_step);  // λ² = −gᵀΔ
+        if (!(decrement > 1e-10)) break;                               // centred for this τ
+        double size = 1.0, trial_value = 0.0;
+        for (; size > 1e-14; size *= 0.5) {
+          phase_trial = phase_z + size * phase_dz;
+          if (PhaseBarrier(phase_trial, tau, &trial_value, nullptr, nullptr) && trial_value <= value - 0.25 * size * decrement)
+            break;
+        }
+        if (!(size > 1e-14)) return false;
+        phase_z.swap(phase_trial);
+        if (phase_z[sv] < 0.0) {
+          ++*steps;
+          for (std::size_t i = 0; i < points.size(); ++i) {
+            const PointData& p = points[i];
+            const Vec3 f = phase_z.segment<3>(static_cast<Eigen::Index>(3 * i)) * unit;
+            const Eigen::Vector2d t = f.head<2>();
+            const double ratio = p.mu > 0.0 ? std::min(t.norm() / (p.mu * f.z()), 1.0) : 0.0;
+            EncodeForce(p, f.z() - p.fmin, ratio, t.norm() > 0.0 ? Eigen::Vector2d(t / t.norm()) : Eigen::Vector2d::UnitX(),
+                        parameters.data() + 3 * i);
+          }
+          return true;
+        }
+      }
+      if (phase_z[sv] - nu / tau > 0.0 || nu / tau < 1e-14) return false;
+    }
+    return false;
+  }
+
   ExactConeResult Find(const Vec3& c) {
     if (!c.allFinite()) throw std::invalid_argument("com: must be a finite 3-vector");
     const auto begin = std::chrono::steady_clock::now();
@@ -457,6 +630,26 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
         }
       }
       solve.starts_tried = solve.found ? solve.starts_tried : options.starts;
+      if (!solve.found && options.feasibility_iterations > 0) {
+        // Every start failed: the phase-I rescue from start 0 (ECO-007), then Levenberg–Marquardt.
+        Start(0);
+        int steps = 0;
+        const bool feasible = PhaseOne(options.feasibility_iterations, &steps);
+        if (feasible) {
+          ceres::Solver::Summary summary;
+          ceres::Solve(solver, &problem, &summary);
+          iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+          DecodeForces(&trial);
+          ExactConeVertexSolve attempt = CheckVertex(trial);
+          if (attempt.found || attempt.newton_euler_residual < best) {
+            std::copy(trial.begin(), trial.end(), kept.begin());
+            attempt.starts_tried = options.starts;
+            solve = attempt;
+          }
+        }
+        solve.feasibility_steps = steps;
+        solve.feasible_start = feasible;
+      }
       solve.iterations = iterations;
       result.iterations += iterations;
     }

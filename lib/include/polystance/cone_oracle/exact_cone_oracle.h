@@ -39,6 +39,8 @@ struct ExactConeOptions {
   int escapes = 3;
   /// Accelerated projected-gradient iterations per escape.
   int escape_iterations = 3000;
+  /// Newton steps of the phase-I barrier method tried when every start failed (0: none) (ECO-007).
+  int feasibility_iterations = 300;
   /// found needs CheckWitness's relative Newton–Euler residual ≤ this (STB-005's contract).
   double residual_tolerance = 1e-9;
   /// and CheckWitness's exact-cone violation ≤ this (the parametrization keeps it at rounding level).
@@ -52,6 +54,8 @@ struct ExactConeVertexSolve {
   bool found = false;
   int starts_tried = 0;               ///< starting points used (the last one found, or all failed)
   int iterations = 0;                 ///< Levenberg–Marquardt iterations over those starts and escapes
+  int feasibility_steps = 0;          ///< Newton steps of the phase-I rescue (ECO-007); 0 if not run
+  bool feasible_start = false;        ///< the phase-I rescue reached a strictly feasible point
   double newton_euler_residual = 0;   ///< of the forces kept for this vertex (STB-005 formula)
   double cone_violation = 0;
 };
