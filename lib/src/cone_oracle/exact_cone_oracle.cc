@@ -198,7 +198,8 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
     phase_dz.setZero(forces + 1);
     reduced_gradient.setZero(reduced);
     reduced_step.setZero(reduced);
-    reduced_ldlt = Eigen::LDLT<Eigen::MatrixXd>(reduced);
+    // reduced_ldlt sizes itself on its first compute and keeps its buffers (LDLT(size) followed by
+    // an assignment would copy its uninitialized `info`: UBSan).
     if (!points.empty()) problem.AddResidualBlock(&cost, nullptr, parameters.data());
     solver.linear_solver_type = ceres::DENSE_QR;
     solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
