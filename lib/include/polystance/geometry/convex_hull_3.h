@@ -379,8 +379,9 @@ HullStatus ConvexHull3<T>::Build(const std::vector<Point>& points) {
   // region within τ of both planes reaches ≈ τ/θ past the edge, and a facet created later across
   // that edge leaves the point outside (regression: fuzz/corpus/hv/regression_thin_hull_edge.bin).
   // A pass that continues has added a vertex, so there are at most n passes; numerical_failures()
-  // counts the points the last pass refused.
-  for (bool added = true; added;) {
+  // counts the points the last pass refused. Exact T needs it only after a refusal (none is
+  // expected): a point inside or on an exact hull stays so as the hull grows.
+  for (bool added = !NumberTraits<T>::kExact || numerical_failures_ > 0; added;) {
     added = false;
     numerical_failures_ = 0;
     std::size_t kept = 0;
