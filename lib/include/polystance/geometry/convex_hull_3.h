@@ -372,8 +372,8 @@ HullStatus ConvexHull3<T>::Build(const std::vector<Point>& points) {
     next_source_ = static_cast<std::int64_t>(i);
     if (Insert(points[i]).outcome != InsertOutcome::kAdded) pending.push_back(i);
   }
-  // Re-offer, in input order, every point not accepted that is now outside (beyond some facet by
-  // > τ), until a pass adds none. A point refused for lack of a consistent cone usually fits once
+  // Re-offer, in input order, every point not accepted (Insert adds it only if it is now beyond
+  // some facet by > τ), until a pass adds none. A point refused for lack of a consistent cone usually fits once
   // the hull has grown. And a point found within τ of the planes of an earlier hull can lie far
   // beyond it: near an edge whose two facets meet at a small angle θ (a hull thin as a few τ) the
   // region within τ of both planes reaches ≈ τ/θ past the edge, and a facet created later across
@@ -386,12 +386,11 @@ HullStatus ConvexHull3<T>::Build(const std::vector<Point>& points) {
     numerical_failures_ = 0;
     std::size_t kept = 0;
     for (std::size_t i : pending) {
-      if (Locate(points[i]) == PointLocation::kOutside) {
-        next_source_ = static_cast<std::int64_t>(i);
-        if (Insert(points[i]).outcome == InsertOutcome::kAdded) {
-          added = true;
-          continue;
-        }
+      // Insert's own scan classifies the point first: inside or on the boundary changes nothing.
+      next_source_ = static_cast<std::int64_t>(i);
+      if (Insert(points[i]).outcome == InsertOutcome::kAdded) {
+        added = true;
+        continue;
       }
       pending[kept++] = i;
     }
