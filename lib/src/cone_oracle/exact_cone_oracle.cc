@@ -230,6 +230,16 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
     return out;
   }
 
+  // Parameters of point i for the local force f inside its cone (ECO-001's inverse; the ratio is
+  // clamped to 1 against rounding).
+  void EncodeLocalForce(std::size_t i, const Vec3& f) {
+    const PointData& p = points[i];
+    const Eigen::Vector2d t = f.head<2>();
+    const double ratio = p.mu > 0.0 ? std::min(t.norm() / (p.mu * f.z()), 1.0) : 0.0;
+    EncodeForce(p, f.z() - p.fmin, ratio, t.norm() > 0.0 ? Eigen::Vector2d(t / t.norm()) : Eigen::Vector2d::UnitX(),
+                parameters.data() + 3 * i);
+  }
+
   void DecodeForces(std::vector<Vec3>* forces) const {
     for (std::size_t i = 0; i < points.size(); ++i)
       (*forces)[i] = points[i].frame * LocalForce(points[i], parameters.data() + 3 * i, nullptr);
@@ -394,13 +404,7 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
       std::swap(current, previous);
       primal = trial_primal;
     }
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const PointData& p = points[i];
-      const Eigen::Vector2d t = current[i].head<2>();
-      const double ratio = p.mu > 0.0 ? t.norm() / (p.mu * current[i].z()) : 0.0;
-      EncodeForce(p, current[i].z() - p.fmin, ratio, t.norm() > 0.0 ? Eigen::Vector2d(t / t.norm()) : Eigen::Vector2d::UnitX(),
-                  parameters.data() + 3 * i);
-    }
+    for (std::size_t i = 0; i < points.size(); ++i) EncodeLocalForce(i, current[i]);
   }
 
   // After a run that stalled (ECO-003). The parametrization is singular where a force is 0 (the
@@ -575,14 +579,8 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
         phase_z.swap(phase_trial);
         if (phase_z[sv] < 0.0) {
           ++*steps;
-          for (std::size_t i = 0; i < points.size(); ++i) {
-            const PointData& p = points[i];
-            const Vec3 f = phase_z.segment<3>(static_cast<Eigen::Index>(3 * i)) * unit;
-            const Eigen::Vector2d t = f.head<2>();
-            const double ratio = p.mu > 0.0 ? std::min(t.norm() / (p.mu * f.z()), 1.0) : 0.0;
-            EncodeForce(p, f.z() - p.fmin, ratio, t.norm() > 0.0 ? Eigen::Vector2d(t / t.norm()) : Eigen::Vector2d::UnitX(),
-                        parameters.data() + 3 * i);
-          }
+          for (std::size_t i = 0; i < points.size(); ++i)
+            EncodeLocalForce(i, phase_z.segment<3>(static_cast<Eigen::Index>(3 * i)) * unit);
           return true;
         }
       }
@@ -611,22 +609,27 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
       const double share = (required.norm() > 0.0 ? required.norm() : model.force_scale()) / points.size();
       double best = std::numeric_limits<double>::infinity();
       int iterations = 0;
+      // One Levenberg–Marquardt run from the current parameters; its forces are kept when they
+      // pass or beat the best residual so far. True when they pass.
+      auto polish = [&](int starts_tried) {
+        ceres::Solver::Summary summary;
+        ceres::Solve(solver, &problem, &summary);
+        iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+        DecodeForces(&trial);
+        ExactConeVertexSolve attempt = CheckVertex(trial);
+        attempt.starts_tried = starts_tried;
+        if (attempt.found || attempt.newton_euler_residual < best) {
+          best = attempt.newton_euler_residual;
+          std::copy(trial.begin(), trial.end(), kept.begin());
+          solve = attempt;
+        }
+        return attempt.found;
+      };
       for (int k = 0; k < options.starts && !solve.found; ++k) {
         Start(k);
         Center();
         for (int round = 0; round <= options.escapes; ++round) {
-          ceres::Solver::Summary summary;
-          ceres::Solve(solver, &problem, &summary);
-          iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-          DecodeForces(&trial);
-          ExactConeVertexSolve attempt = CheckVertex(trial);
-          attempt.starts_tried = k + 1;
-          if (attempt.found || attempt.newton_euler_residual < best) {
-            best = attempt.newton_euler_residual;
-            std::copy(trial.begin(), trial.end(), kept.begin());
-            solve = attempt;
-          }
-          if (attempt.found || round == options.escapes) break;
+          if (polish(k + 1) || round == options.escapes) break;
           Escape(share);
         }
       }
@@ -636,18 +639,7 @@ struct ExactConeOracle::Workspace : public ceres::IterationCallback {
         Start(0);
         int steps = 0;
         const bool feasible = PhaseOne(options.feasibility_iterations, &steps);
-        if (feasible) {
-          ceres::Solver::Summary summary;
-          ceres::Solve(solver, &problem, &summary);
-          iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-          DecodeForces(&trial);
-          ExactConeVertexSolve attempt = CheckVertex(trial);
-          if (attempt.found || attempt.newton_euler_residual < best) {
-            std::copy(trial.begin(), trial.end(), kept.begin());
-            attempt.starts_tried = options.starts;
-            solve = attempt;
-          }
-        }
+        if (feasible) polish(options.starts);
         solve.feasibility_steps = steps;
         solve.feasible_start = feasible;
       }
